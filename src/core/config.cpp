@@ -1,0 +1,44 @@
+#include "neurohex/core/config.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "neurohex/core/series_io.hpp"
+
+namespace neurohex {
+namespace config_detail {
+
+std::string join_names(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+void fail(std::string_view where, std::string_view key, std::string_view what) {
+  throw InputError(fmt::format("{}: key '{}' {}", where, key, what));
+}
+
+void Reader::finish() const {
+  for (const auto& item : node_) {
+    const auto key = item.first.as<std::string>();
+    if (std::find(known_.begin(), known_.end(), key) == known_.end()) {
+      throw InputError(fmt::format("{}: unknown key '{}'; valid keys: {}", where_, key,
+                                   join_names(known_)));
+    }
+  }
+}
+
+}  // namespace config_detail
+
+YAML::Node load_yaml_file(const std::string& path) {
+  const std::string text = read_text_file(path);
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", path, e.mark.line + 1,
+                                 e.mark.column + 1, e.msg));
+  }
+}
+
+}  // namespace neurohex

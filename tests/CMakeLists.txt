@@ -1,0 +1,19 @@
+include(GoogleTest)
+
+# neurohex_add_test(NAME SOURCES... LIBS ...): one GoogleTest executable registered with CTest.
+function(neurohex_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    NEUROHEX_DEFAULT_DATA_DIR="${NEUROHEX_DATA_DIR}"
+    NEUROHEX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    NEUROHEX_CLI="$<TARGET_FILE:neurohex>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endfunction()
+
+foreach(layer core reservoir cpg sim control experiment cli)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt")
+    add_subdirectory(${layer})
+  endif()
+endforeach()

@@ -1,0 +1,3 @@
+neurohex_add_test(core_tests
+  SOURCES test_series_io.cpp test_config.cpp test_atomic_file.cpp test_robot.cpp
+  LIBS neurohex_core)

@@ -1,0 +1,87 @@
+#include "neurohex/core/config.hpp"
+
+#include <gtest/gtest.h>
+
+namespace neurohex {
+namespace {
+
+enum class Color { Red, Green };
+constexpr std::array<std::pair<Color, std::string_view>, 2> kColorNames = {
+    {{Color::Red, "red"}, {Color::Green, "green"}}};
+std::span<const std::pair<Color, std::string_view>> enum_names(Color) { return kColorNames; }
+
+struct Inner {
+  double gain = 1.0;
+  template <class V>
+  void visit_fields(V& v) {
+    v("gain", gain);
+  }
+};
+
+struct Example {
+  int size = 30;
+  double leak = 0.9;
+  bool on = true;
+  Color color = Color::Red;
+  std::array<double, 2> pair{1.0, 2.0};
+  Inner inner;
+  template <class V>
+  void visit_fields(V& v) {
+    v("size", size);
+    v("leak", leak);
+    v("on", on);
+    v("color", color);
+    v("pair", pair);
+    v("inner", inner);
+  }
+};
+
+TEST(Config, ReadsPresentKeysAndKeepsDefaults) {
+  Example e;
+  load_params(YAML::Load("size: 50\ncolor: green\ninner: {gain: 2.5}\npair: [3, 4]"), "t.yaml",
+              e);
+  EXPECT_EQ(e.size, 50);
+  EXPECT_DOUBLE_EQ(e.leak, 0.9);
+  EXPECT_EQ(e.color, Color::Green);
+  EXPECT_DOUBLE_EQ(e.inner.gain, 2.5);
+  EXPECT_DOUBLE_EQ(e.pair[1], 4.0);
+}
+
+std::string load_error(const std::string& yaml) {
+  Example e;
+  try {
+    load_params(YAML::Load(yaml), "t.yaml", e);
+  } catch (const InputError& err) {
+    return err.what();
+  }
+  return "";
+}
+
+TEST(Config, UnknownKeyNamesFileKeyAndValidKeys) {
+  const auto msg = load_error("sise: 3");
+  EXPECT_NE(msg.find("t.yaml"), std::string::npos);
+  EXPECT_NE(msg.find("'sise'"), std::string::npos);
+  EXPECT_NE(msg.find("size"), std::string::npos);
+  EXPECT_NE(load_error("inner: {gian: 1}").find("t.yaml.inner"), std::string::npos);
+}
+
+TEST(Config, WrongTypesAndEnumNamesAreReported) {
+  EXPECT_NE(load_error("size: abc").find("an integer"), std::string::npos);
+  EXPECT_NE(load_error("color: blue").find("valid: red, green"), std::string::npos);
+  EXPECT_NE(load_error("pair: [1]").find("list of 2"), std::string::npos);
+}
+
+TEST(Config, SaveThenLoadRoundTrips) {
+  Example a;
+  a.size = 7;
+  a.color = Color::Green;
+  a.inner.gain = -0.25;
+  Example b;
+  load_params(YAML::Load(YAML::Dump(params_to_yaml(a))), "roundtrip", b);
+  EXPECT_EQ(b.size, 7);
+  EXPECT_EQ(b.color, Color::Green);
+  EXPECT_DOUBLE_EQ(b.inner.gain, -0.25);
+}
+
+}  // namespace
+}  // namespace neurohex
