@@ -1,0 +1,75 @@
+#pragma once
+/// @file backbone_gap.hpp
+/// Backbone control for gap crossing (SPEC §5.1, caterpillar gait).
+///
+/// Each leg's stance drive of the previous stance, A_prev (error_integrator.hpp), capped at
+/// A_cap, says how much ground that leg missed. While the mean capped A_prev of the two front
+/// legs exceeds a trigger, a sequence starts and runs to its end:
+///   1. *lean up*:   BJ = normal + Ā_prev / up_divisor (the front body rises over the gap),
+///   2. *bend down*: BJ = down_command (the front legs reach the far side),
+///   3. *normal*:    BJ = normal posture, then the sequence may start again.
+/// At the same time every leg reaches forward and extends with its own A_prev:
+///   TC max += min(tc_shift_max, A_prev/1000·1.15) (network units),
+///   FTi max += A_prev/15° (front), /18° (middle), /52° (hind).
+/// Durations were 80/100/200 steps at the [ref] 0.1 s step; at 27 Hz they are scaled × 2.7.
+#include <array>
+#include <string>
+
+#include "neurohex/control/error_integrator.hpp"
+#include "neurohex/robot.hpp"
+
+namespace neurohex::control {
+
+struct GapBackboneParams {
+  double drive_cap = 260.0;          ///< A_cap [ref]
+  double trigger = 50.0;             ///< mean front A_prev that starts the sequence [ref]
+  double up_divisor = 400.0;         ///< BJ up = Ā_prev/400 in [−1,1] units [ref]
+  double down_command = -0.1;        ///< BJ during the bend-down phase [ref]
+  double normal_command = -0.05;     ///< BJ normal posture, −0.05·45° ≈ −2° [ref]
+  int up_steps = 216;                ///< end of lean-up: 80 [ref] × 2.7
+  int down_end_step = 270;           ///< end of bend-down: 100 [ref] × 2.7
+  int sequence_steps = 540;          ///< end of the sequence: 200 [ref] × 2.7
+  double tc_shift_divisor = 1000.0;  ///< [ref]
+  double tc_shift_gain = 1.15;       ///< [ref]
+  double tc_shift_max = 0.3;         ///< network units [ref]
+  std::array<double, 3> fti_shift_divisor_deg = {15.0, 18.0, 52.0};  ///< front, middle, hind [ref]
+
+  void validate(const std::string& where) const;
+
+  template <class V>
+  void visit_fields(V& v) {
+    v("drive_cap", drive_cap);
+    v("trigger", trigger);
+    v("up_divisor", up_divisor);
+    v("down_command", down_command);
+    v("normal_command", normal_command);
+    v("up_steps", up_steps);
+    v("down_end_step", down_end_step);
+    v("sequence_steps", sequence_steps);
+    v("tc_shift_divisor", tc_shift_divisor);
+    v("tc_shift_gain", tc_shift_gain);
+    v("tc_shift_max", tc_shift_max);
+    v("fti_shift_divisor_deg", fti_shift_divisor_deg);
+  }
+};
+
+/// Phase of the gap sequence.
+enum class GapPhase { Idle, LeanUp, BendDown, Normal };
+
+struct GapBackboneState {
+  int counter = 0;  ///< steps since the sequence started; 0 = idle
+};
+
+/// What the gap control asks this step.
+struct GapBackboneOutput {
+  double bj_command = 0.0;  ///< BJ target in [−1, 1] units (× 45°)
+  GapPhase phase = GapPhase::Idle;
+  std::array<double, kLegCount> tc_max_shift{};       ///< network units
+  std::array<double, kLegCount> fti_max_shift_deg{};  ///< degrees
+};
+
+/// Advances the gap sequence from the six legs' integrator states.
+GapBackboneOutput step_gap_backbone(const GapBackboneParams& params, GapBackboneState& state,
+                                    const std::array<ErrorIntegratorState, kLegCount>& legs);
+
+}  // namespace neurohex::control

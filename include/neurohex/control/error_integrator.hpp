@@ -1,0 +1,74 @@
+#pragma once
+/// @file error_integrator.hpp
+/// The per-leg accumulators of SPEC §4 that turn the filtered forward-model error ē into
+/// reflex drives:
+/// - **Stance** (the leg's CTr signal is falling): while |ē| > θ_s the leg has lost ground;
+///   I += |ē|, D = ē(t) − ē(t−1), A = min(A_max, Kp·|ē| + Ki·I + Kd·D); else A = 0.
+///   Kp = Kp0 + exp(g·MI), Ki = Kd = Ki0 + exp(g·MI).
+/// - **Swing**: at the start of swing A_prev = the last A of the finished stance and A, I, D are
+///   reset. The elevation accumulator E grows by |ē| while the error says "hit something" and is
+///   reset otherwise; E is reset to 0 in stance.
+/// - **Warm-up**: nothing accumulates during the first `warmup_steps` steps, so the start-up
+///   transients (filters charging, the robot settling, delay lines filling) cannot trigger a
+///   reflex.
+#include <span>
+#include <string>
+#include <utility>
+
+namespace neurohex::control {
+
+/// Which errors feed the elevation accumulator E during swing.
+enum class ElevationRule {
+  /// [ref] E += |ē| while ē < θ_e (also accumulates small positive errors).
+  Reference,
+  /// The 2013 rule: only a negative error (the swinging foot met resistance) accumulates.
+  NegativeOnly,
+};
+std::span<const std::pair<ElevationRule, std::string_view>> enum_names(ElevationRule);
+
+/// Constants of SPEC §4 (defaults are the [ref] values).
+struct ErrorIntegratorParams {
+  double search_threshold = 0.45;     ///< θ_s on |ē| in stance [ref]
+  double drive_max = 500.0;           ///< A_max, cap of the stance drive A [ref]
+  double kp_base = 10.0;              ///< Kp0 in Kp = Kp0 + exp(g·MI) [ref]
+  double ki_base = 0.5;               ///< Ki0 = Kd0 in Ki = Kd = Ki0 + exp(g·MI) [ref]
+  double gain_mi_exponent = 11.0;     ///< g [ref]
+  double elevation_threshold = 0.35;  ///< θ_e of the Reference rule [ref]
+  ElevationRule elevation_rule = ElevationRule::NegativeOnly;  ///< chosen by measurement
+  int warmup_steps = 300;  ///< ≈ 11 s at 27 Hz, several gait periods [choose; ref 1000 at 10 Hz]
+
+  void validate(const std::string& where) const;
+
+  template <class V>
+  void visit_fields(V& v) {
+    v("search_threshold", search_threshold);
+    v("drive_max", drive_max);
+    v("kp_base", kp_base);
+    v("ki_base", ki_base);
+    v("gain_mi_exponent", gain_mi_exponent);
+    v("elevation_threshold", elevation_threshold);
+    v("elevation_rule", elevation_rule);
+    v("warmup_steps", warmup_steps);
+  }
+};
+
+/// Memory of one leg's integrator. The public fields are also its outputs.
+struct ErrorIntegratorState {
+  double drive = 0.0;       ///< A: stance drive of the searching reflex
+  double drive_prev = 0.0;  ///< A_prev: the last A of the previous stance
+  double integral = 0.0;    ///< I
+  double derivative = 0.0;  ///< D
+  double elevation = 0.0;   ///< E: swing accumulator of the elevation reflex
+  double last_error = 0.0;  ///< ē(t−1)
+  bool was_stance = true;   ///< stance flag of the previous step
+  int steps = 0;            ///< steps seen, for the warm-up
+};
+
+/// True once the warm-up is over.
+bool warmed_up(const ErrorIntegratorParams& params, const ErrorIntegratorState& state);
+
+/// Advances one leg by one control step with its stance flag, ē(t) and the CPG's MI.
+void step_error_integrator(const ErrorIntegratorParams& params, ErrorIntegratorState& state,
+                           bool stance, double filtered_error, double mi);
+
+}  // namespace neurohex::control
