@@ -1,0 +1,54 @@
+#include "neurohex/sim/model_loader.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <cstring>
+#include <mutex>
+#include <string>
+
+#include "neurohex/core/error.hpp"
+
+namespace neurohex::sim {
+
+namespace {
+constexpr const char* kVirtualFile = "scene.xml";
+constexpr std::size_t kErrorLength = 1000;
+
+thread_local std::string g_last_warning;
+
+void record_warning(const char* message) {
+  g_last_warning = message ? message : "";
+}
+}  // namespace
+
+ModelPtr load_model_from_string(std::string_view mjcf) {
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  if (mj_makeEmptyFileVFS(vfs.get(), kVirtualFile, static_cast<int>(mjcf.size())) != 0) {
+    mj_deleteVFS(vfs.get());
+    throw InputError("MuJoCo virtual file system: cannot allocate the scene file");
+  }
+  const int slot = mj_findFileVFS(vfs.get(), kVirtualFile);
+  std::memcpy(vfs->filedata[slot], mjcf.data(), mjcf.size());
+  std::array<char, kErrorLength> error{};
+  mjModel* m = mj_loadXML(kVirtualFile, vfs.get(), error.data(), static_cast<int>(error.size()));
+  mj_deleteVFS(vfs.get());
+  if (m == nullptr) throw InputError(fmt::format("MuJoCo model: {}", error.data()));
+  return ModelPtr(m);
+}
+
+void install_warning_handler() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (mju_user_warning == nullptr) mju_user_warning = record_warning;
+  });
+}
+
+std::string take_last_warning() {
+  std::string w;
+  w.swap(g_last_warning);
+  return w;
+}
+
+}  // namespace neurohex::sim
