@@ -16,16 +16,18 @@ namespace neurohex::render {
 namespace {
 constexpr int kMaxSamples = 16;
 constexpr int kMaxGeoms = 1'000'000;
+constexpr int kMinShadowSize = 64;
 
-/// MuJoCo sizes its offscreen framebuffer from mjModel::vis (offwidth, offheight, offsamples).
-/// A shallow copy of the model header with those three fields replaced lets the constructor's
-/// size win without touching the caller's model; mjr_makeContext only reads the model, and
-/// the copy shares (never frees) the caller's arrays.
-mjModel with_offscreen_buffer(const mjModel* model, int width, int height, int samples) {
+/// MuJoCo sizes its offscreen framebuffer and shadow map from mjModel::vis (offwidth,
+/// offheight, offsamples, shadowsize). A shallow copy of the model header with those fields
+/// replaced lets the constructor's size and params win without touching the caller's model;
+/// mjr_makeContext only reads the model, and the copy shares (never frees) the caller's arrays.
+mjModel with_buffers(const mjModel* model, int width, int height, const RenderParams& params) {
   mjModel sized = *model;
   sized.vis.global.offwidth = width;
   sized.vis.global.offheight = height;
-  sized.vis.quality.offsamples = samples;
+  sized.vis.quality.offsamples = params.samples;
+  sized.vis.quality.shadowsize = params.shadow_size;
   return sized;
 }
 }  // namespace
@@ -33,6 +35,7 @@ mjModel with_offscreen_buffer(const mjModel* model, int width, int height, int s
 void RenderParams::validate(std::string_view where) const {
   require_in(where, "max_geoms", max_geoms, 1, kMaxGeoms);
   require_in(where, "samples", samples, 0, kMaxSamples);
+  require_in(where, "shadow_size", shadow_size, kMinShadowSize, kMaxImageSide);
 }
 
 struct Renderer::Impl {
@@ -54,7 +57,7 @@ struct Renderer::Impl {
     scene.flags[mjRND_REFLECTION] = params.reflections ? 1 : 0;
     scene.flags[mjRND_SKYBOX] = params.skybox ? 1 : 0;
     mjr_defaultContext(&context);
-    const mjModel sized = with_offscreen_buffer(model, width, height, params.samples);
+    const mjModel sized = with_buffers(model, width, height, params);
     mjr_makeContext(&sized, &context, mjFONTSCALE_100);
     mjr_setBuffer(mjFB_OFFSCREEN, &context);
     if (context.currentBuffer != mjFB_OFFSCREEN || context.offWidth < width ||

@@ -136,6 +136,9 @@ TEST(Renderer, RejectsBadSizesAndCameras) {
   RenderParams params;
   params.samples = 99;
   EXPECT_THROW(Renderer(scene.model, 10, 10, params), InputError);
+  params = {};
+  params.shadow_size = 10;
+  EXPECT_THROW(Renderer(scene.model, 10, 10, params), InputError);
   CameraParams camera;
   camera.distance_m = 0.0;
   EXPECT_THROW(camera.validate("camera"), InputError);

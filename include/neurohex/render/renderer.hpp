@@ -52,6 +52,9 @@ struct RenderParams {
   bool skybox = true;        ///< The model's skybox texture, if it has one.
   int max_geoms = 4000;      ///< mjvScene capacity; geoms beyond it are not drawn. > 0.
   int samples = 4;           ///< Multisample anti-aliasing samples, in [0, 16] (0 = off).
+  /// Side of the shadow map texture (pixels), in [64, 8192]; only used with shadows. MuJoCo's
+  /// default (vis.quality.shadowsize) is 4096, very slow in software rendering.
+  int shadow_size = 1024;
 
   /// Throws InputError naming the key and range for a bad value.
   void validate(std::string_view where) const;
@@ -63,6 +66,7 @@ struct RenderParams {
     v("skybox", skybox);
     v("max_geoms", max_geoms);
     v("samples", samples);
+    v("shadow_size", shadow_size);
   }
 };
 
