@@ -96,16 +96,18 @@ void BM_Render(benchmark::State& state) {
 }
 BENCHMARK(BM_Render)
     ->ArgNames({"w", "h", "shadows", "samples"})
+    ->Args({640, 480, 0, 0})  // the defaults: no shadows, no MSAA
     ->Args({640, 480, 0, 4})
-    ->Args({640, 480, 0, 0})
+    ->Args({640, 480, 1, 0})
     ->Args({640, 480, 1, 4})
-    ->Args({320, 240, 0, 4})
-    ->Args({1280, 720, 0, 4})
+    ->Args({320, 240, 0, 0})
+    ->Args({1280, 720, 0, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-/// Render + physics step + H.264 encoding in the ffmpeg child, 640×480: a `--video` run.
-void BM_RenderStepAndEncode640x480(benchmark::State& state) {
+/// Render + H.264 encoding in the ffmpeg child at 640×480 with the defaults: a `--video` run
+/// minus the physics. The camera turns 1° per frame so that every frame differs.
+void BM_RenderAndEncode640x480(benchmark::State& state) {
   if (neurohex::render::find_program("ffmpeg").empty()) {
     state.SkipWithError("ffmpeg not installed");
     return;
@@ -115,10 +117,10 @@ void BM_RenderStepAndEncode640x480(benchmark::State& state) {
   const auto path = std::filesystem::temp_directory_path() /
                     ("neurohex_bench_" + std::to_string(::getpid()) + ".mp4");
   auto video = std::make_unique<neurohex::render::VideoWriter>(path, 640, 480);
-  const CameraParams camera;
+  CameraParams camera;
   RgbImage frame;
   for (auto _ : state) {
-    mj_step(scene.model, scene.data);
+    camera.azimuth_deg += 1.0;
     renderer.render_into(scene.model, scene.data, camera, frame);
     video->write_frame(frame);
   }
@@ -126,7 +128,7 @@ void BM_RenderStepAndEncode640x480(benchmark::State& state) {
   std::filesystem::remove(path);
   set_fps(state);
 }
-BENCHMARK(BM_RenderStepAndEncode640x480)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderAndEncode640x480)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

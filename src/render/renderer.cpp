@@ -75,9 +75,14 @@ struct Renderer::Impl {
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
 
-  void release() {
-    egl.make_current();
-    mjr_freeContext(&context);
+  /// Frees the GL objects (needs the context current) and the scene; never throws.
+  void release() noexcept {
+    try {
+      egl.make_current();
+      mjr_freeContext(&context);
+    } catch (const RenderError&) {
+      // The context is gone: its GL objects went with it.
+    }
     mjv_freeScene(&scene);
   }
 

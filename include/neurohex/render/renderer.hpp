@@ -19,8 +19,8 @@
 ///     and height, whatever `<visual><global offwidth offheight>` says;
 ///   - at least one `<light>`, or keep MuJoCo's headlight (on by default) — otherwise the
 ///     picture is black;
-///   - shadows are switched off here by default (RenderParams::shadows): with software
-///     rendering they cost about 4× the frame time (MUJOCO.md).
+///   - shadows and anti-aliasing are off by default (RenderParams): with software rendering
+///     each costs several times the frame time (docs/render.md).
 ///
 /// Threads: a Renderer owns one OpenGL context. render() makes it current on the calling
 /// thread, so use one Renderer from one thread at a time (several Renderers may coexist).
@@ -51,7 +51,9 @@ struct RenderParams {
   bool reflections = false;  ///< Reflective floors (another full scene pass each).
   bool skybox = true;        ///< The model's skybox texture, if it has one.
   int max_geoms = 4000;      ///< mjvScene capacity; geoms beyond it are not drawn. > 0.
-  int samples = 4;           ///< Multisample anti-aliasing samples, in [0, 16] (0 = off).
+  /// Multisample anti-aliasing samples, in [0, 16] (0 = off). Off by default: in llvmpipe any
+  /// multisampling makes a 640×480 frame ≈ 3× slower (docs/render.md), for smoother edges.
+  int samples = 0;
   /// Side of the shadow map texture (pixels), in [64, 8192]; only used with shadows. MuJoCo's
   /// default (vis.quality.shadowsize) is 4096, very slow in software rendering.
   int shadow_size = 1024;
