@@ -35,7 +35,7 @@ find_package(Threads REQUIRED)
 
 # ---- layers (arrows of docs/architecture.md: nothing points back up) ------------------------
 # Each layer is a library target neurohex_<layer> defined in src/<layer>/CMakeLists.txt.
-foreach(layer core reservoir cpg sim render control experiment)
+foreach(layer core reservoir cpg sim render control experiment sweep)
   if(EXISTS "${CMAKE_SOURCE_DIR}/src/${layer}/CMakeLists.txt")
     add_subdirectory(src/${layer})
   endif()

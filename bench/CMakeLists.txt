@@ -1,5 +1,5 @@
 # One Google Benchmark program per layer: bench_<layer>.cpp, linked against neurohex_<layer>.
-foreach(layer reservoir cpg sim render control experiment)
+foreach(layer reservoir cpg sim render control experiment sweep)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench_${layer}.cpp" AND TARGET neurohex_${layer})
     add_executable(bench_${layer} bench_${layer}.cpp)
     target_link_libraries(bench_${layer} PRIVATE neurohex_${layer} benchmark::benchmark)

@@ -2,7 +2,7 @@
 file(GLOB NEUROHEX_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(neurohex main.cpp ${NEUROHEX_COMMANDS})
 target_link_libraries(neurohex PRIVATE CLI11::CLI11 neurohex_core)
-foreach(layer reservoir cpg sim render control experiment)
+foreach(layer reservoir cpg sim render control experiment sweep)
   if(TARGET neurohex_${layer})
     target_link_libraries(neurohex PRIVATE neurohex_${layer})
   endif()
