@@ -7,7 +7,8 @@ add_library(neurohex_render
   camera.cpp
   renderer.cpp
   png_writer.cpp
-  video_writer.cpp)
+  video_writer.cpp
+  snapshot.cpp)
 target_link_libraries(neurohex_render
   PUBLIC neurohex_core mujoco::mujoco
   PRIVATE OpenGL::EGL OpenGL::OpenGL PNG::PNG)
