@@ -1,0 +1,14 @@
+add_library(neurohex_cpg
+  so2_oscillator.cpp
+  pcpg.cpp
+  psn.cpp
+  vrn.cpp
+  premotor.cpp
+  leg_coordination.cpp
+  joint_mapping.cpp
+  heading_keeper.cpp
+  gait.cpp
+  cpg.cpp
+  gait_analysis.cpp)
+target_include_directories(neurohex_cpg PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(neurohex_cpg PUBLIC neurohex_core)

@@ -1,0 +1,44 @@
+#include "neurohex/cpg/heading_keeper.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+
+#include "neurohex/core/validate.hpp"
+
+namespace neurohex::cpg {
+
+namespace {
+constexpr double kSteerMin = -1.0;  ///< VRN input range (SPEC §2.5: clip)
+constexpr double kSteerMax = 1.0;
+}  // namespace
+
+void HeadingKeeperParams::validate(std::string_view where) const {
+  require_in(std::string(where), "gain", gain, 0.0, std::numeric_limits<double>::max());
+}
+
+double wrap_angle(double rad) {
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  double r = std::fmod(rad + std::numbers::pi, kTwoPi);
+  if (r < 0.0) r += kTwoPi;
+  return r - std::numbers::pi;
+}
+
+Steering keep_heading(const HeadingKeeperParams& params, double yaw_rad, double target_rad,
+                      Steering base, HeadingKeeperState& state) {
+  if (!std::isnan(target_rad)) {
+    state.target_rad = target_rad;
+    state.has_target = true;
+  } else if (!state.has_target) {
+    state.target_rad = yaw_rad;
+    state.has_target = true;
+  }
+  if (!params.enabled) return base;
+  const double correction = params.gain * wrap_angle(state.target_rad - yaw_rad);
+  return Steering{std::clamp(base.i3 + correction, kSteerMin, kSteerMax),
+                  std::clamp(base.i4 - correction, kSteerMin, kSteerMax)};
+}
+
+}  // namespace neurohex::cpg

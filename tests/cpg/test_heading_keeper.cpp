@@ -1,0 +1,77 @@
+#include "neurohex/cpg/heading_keeper.hpp"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <numbers>
+
+#include "neurohex/cpg/cpg.hpp"
+
+namespace neurohex::cpg {
+namespace {
+
+constexpr double kNoTarget = std::numeric_limits<double>::quiet_NaN();
+
+TEST(HeadingKeeper, LatchesTheFirstYawAndSteersBackTowardIt) {
+  const HeadingKeeperParams p;
+  HeadingKeeperState s;
+  const Steering first = keep_heading(p, 0.3, kNoTarget, {}, s);
+  EXPECT_EQ(first.i3, -1.0);
+  EXPECT_EQ(first.i4, -1.0);
+  // Turned right (yaw fell): must turn left → raise I3 (left), I4 stays clipped at −1.
+  const Steering right = keep_heading(p, 0.3 - 0.1, kNoTarget, {}, s);
+  EXPECT_NEAR(right.i3, -1.0 + 4.5 * 0.1, 1e-12);
+  EXPECT_EQ(right.i4, -1.0);
+  const Steering left = keep_heading(p, 0.3 + 0.1, kNoTarget, {}, s);
+  EXPECT_EQ(left.i3, -1.0);
+  EXPECT_NEAR(left.i4, -1.0 + 4.5 * 0.1, 1e-12);
+  const Steering far = keep_heading(p, 0.3 - 2.0, kNoTarget, {}, s);
+  EXPECT_EQ(far.i3, 1.0);
+}
+
+TEST(HeadingKeeper, WrapsTheErrorAndCanBeTurnedOff) {
+  HeadingKeeperParams p;
+  HeadingKeeperState s;
+  // Target just below +π, yaw just above −π: the error is small, not ≈ 2π.
+  const Steering w = keep_heading(p, -std::numbers::pi + 0.05, std::numbers::pi - 0.05, {}, s);
+  EXPECT_NEAR(w.i4, -1.0 + 4.5 * 0.1, 1e-9);
+  p.enabled = false;
+  const Steering off = keep_heading(p, 1.0, 0.0, {-0.7, -0.2}, s);
+  EXPECT_EQ(off.i3, -0.7);
+  EXPECT_EQ(off.i4, -0.2);
+}
+
+/// Peak-to-peak of a leg's TC and FTi signals in steady walking at a constant yaw error.
+std::pair<double, double> spans(double yaw, Leg leg) {
+  Cpg cpg(CpgParams{}, 0.06);
+  CpgInput in;
+  in.mi = 0.06;
+  in.heading_target_rad = 0.0;
+  in.yaw_rad = yaw;
+  std::array<double, 2> lo{1e9, 1e9};
+  std::array<double, 2> hi{-1e9, -1e9};
+  const auto i = static_cast<std::size_t>(leg_index(leg));
+  for (int t = 0; t < 600; ++t) {
+    const LegSignals& s = cpg.step(in).legs[i];
+    if (t > 300) {
+      lo = {std::min(lo[0], s.tc), std::min(lo[1], s.fti)};
+      hi = {std::max(hi[0], s.tc), std::max(hi[1], s.fti)};
+    }
+  }
+  return {hi[0] - lo[0], hi[1] - lo[1]};
+}
+
+// Robot turned right (yaw below target): the left side's FTi swing scales with −I3 at once;
+// its TC swing shrinks only once I3 nears 0 (the VRN saturates: e ≳ 0.15 rad); the right side
+// is unchanged.
+TEST(HeadingKeeper, SlowsTheSideItSteersToward) {
+  const auto straight_left = spans(0.0, Leg::L3);
+  const auto small_left = spans(-0.1, Leg::L3);
+  const auto large_left = spans(-0.2, Leg::L3);
+  EXPECT_NEAR(small_left.second, straight_left.second * (1.0 - 4.5 * 0.1), 1e-9);
+  EXPECT_LT(large_left.first, 0.8 * straight_left.first);
+  EXPECT_EQ(spans(-0.2, Leg::R3), spans(0.0, Leg::R3));
+}
+
+}  // namespace
+}  // namespace neurohex::cpg
