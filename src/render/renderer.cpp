@@ -51,6 +51,7 @@ struct Renderer::Impl {
 
   Impl(const mjModel* model, int w, int h, const RenderParams& p) : width(w), height(h), params(p) {
     mjv_defaultOption(&option);
+    option.flags[mjVIS_RANGEFINDER] = params.rangefinder_rays ? 1 : 0;
     mjv_defaultScene(&scene);
     mjv_makeScene(model, &scene, params.max_geoms);
     scene.flags[mjRND_SHADOW] = params.shadows ? 1 : 0;
@@ -130,6 +131,11 @@ RgbImage Renderer::render(const mjModel* model, mjData* data, const CameraParams
   RgbImage image;
   render_into(model, data, camera, image);
   return image;
+}
+
+void Renderer::upload_height_fields(const mjModel* model) {
+  impl_->egl.make_current();
+  for (int i = 0; i < model->nhfield; ++i) mjr_uploadHField(model, &impl_->context, i);
 }
 
 int Renderer::width() const {

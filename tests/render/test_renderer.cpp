@@ -154,3 +154,48 @@ TEST(Renderer, RejectsBadSizesAndCameras) {
 
 }  // namespace
 }  // namespace neurohex::render
+
+namespace neurohex::render {
+namespace {
+
+/// A flat height field seen from above; its heights can be changed after loading.
+constexpr const char* kHeightFieldXml = R"(
+<mujoco>
+  <asset><hfield name="terrain" nrow="16" ncol="16" size="2 2 0.5 0.05"/></asset>
+  <worldbody>
+    <light pos="1 -1 3" dir="-0.3 0.3 -1" castshadow="false"/>
+    <geom type="hfield" hfield="terrain" rgba="0.3 0.7 0.3 1"/>
+  </worldbody>
+</mujoco>
+)";
+
+TEST(Renderer, UploadedHeightFieldChangesThePicture) {
+  NEUROHEX_REQUIRE_EGL();
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("neurohex_render_hfield_" + std::to_string(::getpid()) + ".xml");
+  std::ofstream(path) << kHeightFieldXml;
+  char error[1000] = "";
+  mjModel* model = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
+  std::filesystem::remove(path);
+  ASSERT_NE(model, nullptr) << error;
+  mjData* data = mj_makeData(model);
+  mj_forward(model, data);
+  CameraParams camera;
+  camera.mode = CameraMode::Fixed;
+  camera.distance_m = 4.0;
+  camera.elevation_deg = -35.0;
+  Renderer renderer(model, 160, 120);
+  const RgbImage flat = renderer.render(model, data, camera);
+  for (int i = 0; i < model->hfield_nrow[0] * model->hfield_ncol[0]; ++i) {
+    model->hfield_data[i] = static_cast<float>((i * 7) % 5) / 4.0f;  // a bumpy relief
+  }
+  EXPECT_EQ(renderer.render(model, data, camera).pixels, flat.pixels)
+      << "without an upload the GPU copy should still be flat";
+  renderer.upload_height_fields(model);
+  EXPECT_NE(renderer.render(model, data, camera).pixels, flat.pixels);
+  mj_deleteData(data);
+  mj_deleteModel(model);
+}
+
+}  // namespace
+}  // namespace neurohex::render

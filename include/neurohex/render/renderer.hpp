@@ -57,6 +57,9 @@ struct RenderParams {
   /// Side of the shadow map texture (pixels), in [64, 8192]; only used with shadows. MuJoCo's
   /// default (vis.quality.shadowsize) is 4096, very slow in software rendering.
   int shadow_size = 1024;
+  /// Draw the rangefinder rays (MuJoCo's mjVIS_RANGEFINDER, on by default): shows what the
+  /// front range sensors see.
+  bool rangefinder_rays = true;
 
   /// Throws InputError naming the key and range for a bad value.
   void validate(std::string_view where) const;
@@ -69,6 +72,7 @@ struct RenderParams {
     v("max_geoms", max_geoms);
     v("samples", samples);
     v("shadow_size", shadow_size);
+    v("rangefinder_rays", rangefinder_rays);
   }
 };
 
@@ -94,6 +98,11 @@ class Renderer {
 
   /// Same as render_into, returning a new image.
   [[nodiscard]] RgbImage render(const mjModel* model, mjData* data, const CameraParams& camera);
+
+  /// Re-sends every height field of `model` to the GPU side. Call it after changing
+  /// mjModel::hfield_data (e.g. a World reset that draws a new uneven terrain); otherwise the
+  /// picture keeps showing the heights the model had when the Renderer was created.
+  void upload_height_fields(const mjModel* model);
 
   [[nodiscard]] int width() const;
   [[nodiscard]] int height() const;
