@@ -1,0 +1,73 @@
+#pragma once
+/// @file spec.hpp
+/// A parameter sweep: a base scenario and config, parameters with lists or ranges, and seeds.
+/// The grid is the Cartesian product of every parameter's values and the seeds, in a fixed
+/// order (the first parameter varies slowest, the seed fastest).
+///
+/// Sweep file (YAML):
+/// @code
+///   scenario: gap                    # required: flat, gap, obstacle, stairs, uneven
+///   gait: caterpillar                # optional (the scenario's default otherwise)
+///   steps: 810                       # optional (the scenario's time limit otherwise)
+///   config: base.yaml                # optional base config, relative to the sweep file
+///   args: [--no-adaptation]          # optional extra arguments for every `neurohex run`
+///   parameters:                      # dotted keys into the run's config file
+///     terrain.gap_width: [0.10, 0.15, 0.20]
+///     controller.integrator.search_threshold: {from: 0.3, to: 0.6, step: 0.1}
+///   seeds: [1, 2, 3]                 # or {from: 1, count: 10}
+/// @endcode
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace neurohex::sweep {
+
+/// One swept parameter: a dotted config key and its values (kept as YAML scalars' text).
+struct Parameter {
+  std::string key;
+  std::vector<std::string> values;
+};
+
+struct SweepSpec {
+  std::string scenario;
+  std::string gait;               ///< empty = the scenario's default
+  long long steps = 0;            ///< 0 = the scenario's time limit
+  std::filesystem::path config;   ///< empty = no base config
+  std::vector<std::string> args;  ///< extra `neurohex run` arguments
+  std::vector<Parameter> parameters;
+  std::vector<std::uint64_t> seeds;
+};
+
+/// One point of the grid.
+struct RunPoint {
+  std::size_t index = 0;  ///< position in the grid
+  std::string id;         ///< stable name from the values and the seed, e.g. "r0007-3f2a9c1e"
+  std::vector<std::string> values;  ///< one per parameter, in spec order
+  std::uint64_t seed = 0;
+};
+
+/// Largest grid accepted (a typo in a range should not start a million runs).
+inline constexpr std::size_t kMaxGridSize = 1000000;
+
+/// Parses a sweep file; throws InputError naming the file and key.
+SweepSpec load_spec(const std::filesystem::path& path);
+/// Parses a sweep from YAML text; `source` names it in messages and `base_dir` resolves paths.
+SweepSpec parse_spec(const std::string& text, const std::string& source,
+                     const std::filesystem::path& base_dir);
+
+/// Every point of the grid, in order.
+std::vector<RunPoint> expand_grid(const SweepSpec& spec);
+
+/// Shard K of N (0 ≤ K < N): the points whose index ≡ K (mod N).
+std::vector<RunPoint> select_shard(const std::vector<RunPoint>& points, int shard, int shards);
+
+/// Parses "K/N"; throws InputError unless 0 ≤ K < N.
+std::pair<int, int> parse_shard(const std::string& text);
+
+/// The run's config: the base config with each parameter of the point set at its dotted key.
+YAML::Node point_config(const SweepSpec& spec, const RunPoint& point);
+
+}  // namespace neurohex::sweep
