@@ -18,19 +18,6 @@ namespace {
                   call, static_cast<unsigned>(eglGetError())));
 }
 
-/// The process-wide surfaceless display, initialised once and reference-counted, because
-/// eglTerminate would destroy every other renderer's context on the same display.
-struct SharedDisplay {
-  std::mutex mutex;
-  EGLDisplay display = EGL_NO_DISPLAY;
-  int users = 0;
-};
-
-SharedDisplay& shared_display() {
-  static SharedDisplay shared;
-  return shared;
-}
-
 EGLDisplay open_surfaceless_display() {
   const auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
       eglGetProcAddress("eglGetPlatformDisplayEXT"));
@@ -44,37 +31,24 @@ EGLDisplay open_surfaceless_display() {
   return display;
 }
 
-EGLDisplay acquire_display() {
-  SharedDisplay& shared = shared_display();
-  const std::lock_guard lock(shared.mutex);
-  if (shared.users == 0) shared.display = open_surfaceless_display();
-  ++shared.users;
-  return shared.display;
-}
-
-void release_display() {
-  SharedDisplay& shared = shared_display();
-  const std::lock_guard lock(shared.mutex);
-  if (--shared.users == 0) {
-    eglTerminate(shared.display);
-    shared.display = EGL_NO_DISPLAY;
-  }
+/// The process-wide surfaceless display, initialised on first use and kept until the process
+/// exits: eglTerminate would unload Mesa's driver (and its LLVM), which every later renderer
+/// would have to load again, and leaves LeakSanitizer reports from the unloaded modules.
+EGLDisplay shared_display() {
+  static std::mutex mutex;
+  static EGLDisplay display = EGL_NO_DISPLAY;
+  const std::lock_guard lock(mutex);
+  if (display == EGL_NO_DISPLAY) display = open_surfaceless_display();
+  return display;
 }
 
 EGLConfig choose_config(EGLDisplay display) {
-  const EGLint attributes[] = {EGL_RED_SIZE,
-                               8,
-                               EGL_GREEN_SIZE,
-                               8,
-                               EGL_BLUE_SIZE,
-                               8,
-                               EGL_DEPTH_SIZE,
-                               24,
-                               EGL_RENDERABLE_TYPE,
-                               EGL_OPENGL_BIT,
-                               EGL_SURFACE_TYPE,
-                               EGL_PBUFFER_BIT,
-                               EGL_NONE};
+  // clang-format off
+  const EGLint attributes[] = {
+      EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_DEPTH_SIZE, 24,
+      EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
+      EGL_NONE};
+  // clang-format on
   EGLConfig config = nullptr;
   EGLint count = 0;
   if (eglChooseConfig(display, attributes, &config, 1, &count) != EGL_TRUE || count < 1) {
@@ -86,7 +60,7 @@ EGLConfig choose_config(EGLDisplay display) {
 }  // namespace
 
 EglContext::EglContext() {
-  display_ = acquire_display();
+  display_ = shared_display();
   try {
     const EGLConfig config = choose_config(display_);
     if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) fail("eglBindAPI(EGL_OPENGL_API)");
@@ -95,7 +69,6 @@ EglContext::EglContext() {
     make_current();
   } catch (...) {
     if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
-    release_display();
     throw;
   }
 }
@@ -105,7 +78,6 @@ EglContext::~EglContext() {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   }
   eglDestroyContext(display_, context_);
-  release_display();
 }
 
 void EglContext::make_current() const {

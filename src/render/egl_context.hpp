@@ -6,7 +6,7 @@
 namespace neurohex::render {
 
 /// One desktop-OpenGL (compatibility profile, as MuJoCo's renderer needs) EGL context.
-/// The EGL display is shared by all contexts of the process and terminated with the last one.
+/// The EGL display is shared by all contexts of the process and stays initialised until exit.
 class EglContext {
  public:
   /// Throws RenderError naming the EGL call that failed and its error code.
