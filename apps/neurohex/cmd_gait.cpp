@@ -63,16 +63,18 @@ void append_csv_row(std::string& csv, long long step, const cpg::CpgOutput& out)
   csv += "\n";
 }
 
-nlohmann::json to_json(const GaitOptions& o, double mi, long long settle,
-                       const cpg::GaitMetrics& m) {
-  nlohmann::json j;
-  j["gait"] = o.gait.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.gait);
+nlohmann::ordered_json to_json(const GaitOptions& o, double mi, long long settle,
+                               const cpg::GaitMetrics& m) {
+  nlohmann::ordered_json j;
+  j["gait"] = o.gait.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(o.gait);
   j["mi"] = mi;
   j["steps"] = o.steps;
   j["settle_steps"] = settle;
   const bool known = m.period_steps > 0.0;
-  j["period_steps"] = known ? nlohmann::json(m.period_steps) : nlohmann::json(nullptr);
-  j["frequency_hz"] = known ? nlohmann::json(m.frequency_hz) : nlohmann::json(nullptr);
+  j["period_steps"] =
+      known ? nlohmann::ordered_json(m.period_steps) : nlohmann::ordered_json(nullptr);
+  j["frequency_hz"] =
+      known ? nlohmann::ordered_json(m.frequency_hz) : nlohmann::ordered_json(nullptr);
   j["cycles"] = m.cycles;
   for (const Leg leg : kAllLegs) {
     const auto i = static_cast<std::size_t>(leg_index(leg));
@@ -80,7 +82,7 @@ nlohmann::json to_json(const GaitOptions& o, double mi, long long settle,
     j["phase"][std::string(leg_name(leg))] = m.phase[i];
   }
   j["max_swing_legs"] = m.max_swing_legs;
-  j["footfall_order"] = nlohmann::json::array();
+  j["footfall_order"] = nlohmann::ordered_json::array();
   for (const Leg leg : m.footfall_order) j["footfall_order"].push_back(std::string(leg_name(leg)));
   return j;
 }

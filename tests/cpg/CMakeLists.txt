@@ -13,3 +13,5 @@ neurohex_add_test(cpg_tests
   LIBS neurohex_cpg)
 neurohex_add_test(cpg_cli_tests SOURCES test_cli_gait.cpp LIBS neurohex_core nlohmann_json::nlohmann_json)
 add_dependencies(cpg_cli_tests neurohex)
+# Own executable: it replaces the global operator new to count allocations.
+neurohex_add_test(cpg_alloc_tests SOURCES test_no_alloc.cpp LIBS neurohex_cpg)
