@@ -42,15 +42,15 @@ constexpr double kMaxSizeM = 20.0;
 constexpr double kSideGroundM = 2.0;     // ground beside the uneven patch
 constexpr double kMinElevationM = 1e-4;  // MuJoCo needs a positive hfield elevation
 constexpr double kFloorBelowM = 0.05;    // catch-all floor below the uneven patch
-constexpr const char* kTerrainClass = "contype=\"1\" conaffinity=\"2\" material=\"terrain\"";
+constexpr const char* kTerrainClass = "contype=\"1\" conaffinity=\"2\"";
 
 std::string box(std::string_view name, double x0, double x1, double y0, double y1, double z0,
-                double z1, double friction) {
+                double z1, double friction, std::string_view material = "terrain") {
   return fmt::format(
       "    <geom name=\"{}\" type=\"box\" pos=\"{:.6f} {:.6f} {:.6f}\" size=\"{:.6f} {:.6f} "
-      "{:.6f}\" friction=\"{} 0.005 0.0001\" {}/>\n",
+      "{:.6f}\" friction=\"{} 0.005 0.0001\" material=\"{}\" {}/>\n",
       name, (x0 + x1) / 2, (y0 + y1) / 2, (z0 + z1) / 2, (x1 - x0) / 2, (y1 - y0) / 2,
-      (z1 - z0) / 2, friction, kTerrainClass);
+      (z1 - z0) / 2, friction, material, kTerrainClass);
 }
 
 std::string plane(std::string_view name, double z, double friction) {
@@ -89,13 +89,13 @@ std::string uneven_geoms(const TerrainParams& p) {
   const double lp = p.platform_length_m, base = p.uneven_base_m, side = w + kSideGroundM;
   const double relief = std::max(p.uneven_relief_m, kMinElevationM / 2);
   std::string out = plane("floor", -relief - base - kFloorBelowM, mu);
-  out += box("ground_before", -lp, 0.0, -side, side, -base, 0.0, mu);
-  out += box("ground_after", len, len + lp, -side, side, -base, 0.0, mu);
-  out += box("ground_left", 0.0, len, w, side, -base, 0.0, mu);
-  out += box("ground_right", 0.0, len, -side, -w, -base, 0.0, mu);
+  out += box("ground_before", -lp, 0.0, -side, side, -base, 0.0, mu, "floor");
+  out += box("ground_after", len, len + lp, -side, side, -base, 0.0, mu, "floor");
+  out += box("ground_left", 0.0, len, w, side, -base, 0.0, mu, "floor");
+  out += box("ground_right", 0.0, len, -side, -w, -base, 0.0, mu, "floor");
   out += fmt::format(
       "    <geom name=\"patch\" type=\"hfield\" hfield=\"{}\" pos=\"{:.6f} 0 {:.6f}\" "
-      "friction=\"{} 0.005 0.0001\" {}/>\n",
+      "friction=\"{} 0.005 0.0001\" material=\"terrain\" {}/>\n",
       kUnevenHfieldName, len / 2, -relief, mu, kTerrainClass);
   return out;
 }

@@ -76,7 +76,9 @@ struct RobotParams {
   // ---- contact (SPEC §1: μ ≤ 1.0) ----
   double foot_friction = 1.0;
   // ---- servos and integration (tuned; SPEC §1 "measured to walk here") ----
-  double leg_kp_nm_per_rad = 40.0;  ///< position gain of the leg servos
+  /// Position gain of the leg servos. SPEC §1 measured 40; retuned to 25 (docs/sim.md: the
+  /// foot signal then follows the stance flag on 87–90 % instead of 81–87 % of steps).
+  double leg_kp_nm_per_rad = 25.0;
   double bj_kp_nm_per_rad = 100.0;  ///< position gain of the BJ servo
   double joint_damping = 0.5;       ///< N·m·s/rad on every joint
   double joint_armature = 0.005;    ///< kg·m² on every joint

@@ -1,0 +1,172 @@
+/// `neurohex run`: one scenario of SPEC §6 in the MuJoCo world with the pure CPG (issue 4).
+///   neurohex run --scenario NAME [--gait NAME] [--steps N] [--seed S] [--config FILE]
+///                [--no-adaptation] [--out DIR] [--video FILE.mp4] [--snapshot STEP:FILE.png]…
+///                [--json] [--gap-width M] [--obstacle-height M] [--stairs-steps N]
+///                [--stairs-rise M] [--stairs-tread M] [--relief M]
+/// Writes DIR/config.yaml (resolved), DIR/series.csv, DIR/summary.json. Exit 0 = ran (and
+/// succeeded, where the scenario has a criterion), 1 = unstable or not successful, 2 = bad input
+/// (checked before the simulation starts).
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "neurohex/core/atomic_file.hpp"
+#include "neurohex/core/error.hpp"
+#include "neurohex/experiment/recorder.hpp"
+#include "neurohex/experiment/run_config.hpp"
+#include "neurohex/experiment/runner.hpp"
+#include "neurohex/render/video_writer.hpp"
+
+namespace neurohex::cli {
+namespace {
+
+struct RunOptionsCli {
+  std::string scenario;
+  std::string gait;
+  std::optional<long long> steps;
+  std::optional<long long> seed;
+  std::string config;
+  bool no_adaptation = false;
+  std::string out;
+  std::string video;
+  std::vector<std::string> snapshots;
+  bool json = false;
+  std::optional<double> gap_width, obstacle_height, stairs_rise, stairs_tread, relief;
+  std::optional<int> stairs_steps;
+};
+
+// An option and the config key it sets (to name the option in range errors).
+struct SizeOption {
+  const char* option;
+  const char* key;
+};
+constexpr SizeOption kSizeOptions[] = {
+    {"--gap-width", "gap_width_m"},       {"--obstacle-height", "obstacle_height_m"},
+    {"--stairs-steps", "stairs_steps"},   {"--stairs-rise", "stairs_rise_m"},
+    {"--stairs-tread", "stairs_tread_m"}, {"--relief", "uneven_relief_m"}};
+
+experiment::RunConfig build_config(const RunOptionsCli& o) {
+  experiment::RunConfig c;
+  if (!o.config.empty()) experiment::load_run_config(o.config, c);
+  if (!o.scenario.empty()) c.scenario = sim::parse_terrain(o.scenario);
+  if (!o.gait.empty()) c.gait = o.gait;
+  if (o.steps) c.steps = *o.steps;
+  if (o.seed) c.seed = *o.seed;
+  if (o.no_adaptation) c.adaptation = false;
+  sim::TerrainParams& t = c.world.terrain;
+  if (o.gap_width) t.gap_width_m = *o.gap_width;
+  if (o.obstacle_height) t.obstacle_height_m = *o.obstacle_height;
+  if (o.stairs_steps) t.stairs_steps = *o.stairs_steps;
+  if (o.stairs_rise) t.stairs_rise_m = *o.stairs_rise;
+  if (o.stairs_tread) t.stairs_tread_m = *o.stairs_tread;
+  if (o.relief) t.uneven_relief_m = *o.relief;
+  try {
+    c.validate(o.config.empty() ? "run" : o.config);
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    for (const auto& s : kSizeOptions) {
+      if (what.find(s.key) != std::string::npos)
+        throw InputError(fmt::format("{}: {}", s.option, what));
+    }
+    throw;
+  }
+  return c;
+}
+
+std::filesystem::path output_dir(const RunOptionsCli& o, const experiment::RunConfig& c) {
+  if (!o.out.empty()) return o.out;
+  return fmt::format("runs/{}-{}-seed{}", sim::terrain_name(c.scenario),
+                     cpg::gait_name(c.resolved_gait()), c.seed);
+}
+
+void prepare_output(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec)
+    throw InputError(
+        fmt::format("--out {}: cannot create the folder: {}", dir.string(), ec.message()));
+  require_writable(dir / "summary.json");
+}
+
+void print_human(const experiment::RunResult& r, const std::filesystem::path& dir) {
+  const auto& s = r.summary;
+  fmt::print("{} / {} / seed {}: {} steps ({:.1f} s simulated, {:.0f}x real time), status {}\n",
+             s["scenario"].get<std::string>(), s["gait"].get<std::string>(),
+             s["seed"].get<long long>(), r.steps_done, r.sim_time_s,
+             s["realtime_factor"].get<double>(), r.status);
+  fmt::print(
+      "  distance {:.3f} m, drift {:.3f} m, heading change {:.1f} deg, max roll {:.1f} / "
+      "pitch {:.1f} deg, flipped {}\n",
+      r.metrics.distance_m, r.metrics.lateral_drift_m, r.metrics.heading_change_deg,
+      r.metrics.max_roll_deg, r.metrics.max_pitch_deg, r.flipped);
+  fmt::print("  success {}\n", r.success ? (*r.success ? "yes" : "no") : "n/a (flat)");
+  if (!r.error.empty()) fmt::print("  error: {}\n", r.error);
+  fmt::print("  wrote {}/{{config.yaml, series.csv, summary.json}}\n", dir.string());
+}
+
+void run(const RunOptionsCli& o) {
+  const experiment::RunConfig config = build_config(o);
+  const std::filesystem::path dir = output_dir(o, config);
+  prepare_output(dir);
+  std::vector<experiment::SnapshotRequest> snaps;
+  for (const auto& s : o.snapshots) snaps.push_back(experiment::parse_snapshot(s));
+  std::optional<std::filesystem::path> video;
+  if (!o.video.empty()) {
+    render::require_ffmpeg();
+    require_writable(o.video);
+    video = o.video;
+  }
+  std::unique_ptr<experiment::Recorder> recorder;
+  if (video || !snaps.empty()) {
+    recorder = std::make_unique<experiment::Recorder>(experiment::RecorderParams{}, video, snaps);
+  }
+  experiment::RunOptions options;
+  options.progress = true;
+  options.observer = recorder.get();
+  const experiment::RunResult result = experiment::run_scenario(config, options);
+  experiment::write_run_outputs(dir, config, result);
+  if (o.json) {
+    std::cout << result.summary.dump(2) << "\n";
+  } else {
+    print_human(result, dir);
+  }
+  set_exit_code(experiment::run_exit_code(result));
+}
+
+Registration reg{[](CLI::App& app) {
+  auto o = std::make_shared<RunOptionsCli>();
+  auto* sub = app.add_subcommand(
+      "run", "Run one scenario (flat, gap, obstacle, stairs, uneven) with the CPG in MuJoCo");
+  sub->add_option("--scenario", o->scenario,
+                  "flat | gap | obstacle | stairs | uneven (default: flat, or the config's)");
+  sub->add_option("--gait", o->gait,
+                  "wave | tetrapod | caterpillar | tripod (default: the scenario's SPEC gait)");
+  sub->add_option("--steps", o->steps, "control steps (default: the scenario's time limit)")
+      ->check(CLI::Range(1LL, 10'000'000LL));
+  sub->add_option("--seed", o->seed, "run seed: start pose, sensor noise, height field")
+      ->check(CLI::Range(0LL, 9'000'000'000'000'000'000LL));
+  sub->add_option("--config", o->config, "YAML config (see configs/run.yaml)");
+  sub->add_flag("--no-adaptation", o->no_adaptation,
+                "pure CPG (forward models and reflexes off; currently always the case)");
+  sub->add_option("--out", o->out, "output folder (default: runs/<scenario>-<gait>-seed<seed>)");
+  sub->add_option("--video", o->video, "render an MP4 video (needs ffmpeg)");
+  sub->add_option("--snapshot", o->snapshots, "save the frame of STEP as PNG: STEP:FILE.png")
+      ->take_all();
+  sub->add_flag("--json", o->json, "print summary.json to stdout");
+  sub->add_option("--gap-width", o->gap_width, "gap width in m, [0, 1] (default 0.15)");
+  sub->add_option("--obstacle-height", o->obstacle_height,
+                  "obstacle height in m, (0, 0.5] (default 0.15)");
+  sub->add_option("--stairs-steps", o->stairs_steps, "number of steps, 1…20 (default 4)");
+  sub->add_option("--stairs-rise", o->stairs_rise, "rise per step in m, (0, 0.3] (default 0.06)");
+  sub->add_option("--stairs-tread", o->stairs_tread, "tread in m (default 0.25)");
+  sub->add_option("--relief", o->relief, "uneven relief ± m, [0, 0.2] (default 0.03)");
+  sub->callback([o] { run(*o); });
+}};
+
+}  // namespace
+}  // namespace neurohex::cli

@@ -1,0 +1,77 @@
+#pragma once
+/// @file run_config.hpp
+/// Everything one scenario run is made of; saved as the resolved config (config.yaml) next to
+/// every result, so `neurohex run --config <dir>/config.yaml` repeats the run exactly.
+///
+/// YAML layout (every key optional; absent keys keep the defaults):
+/// @code
+///   scenario: gap            # flat | gap | obstacle | stairs | uneven
+///   gait: caterpillar        # wave | tetrapod | caterpillar | tripod (default: scenario's)
+///   steps: 0                 # control steps; 0 = the scenario's time limit
+///   seed: 1
+///   adaptation: false        # forward models + reflexes (not available yet: pure CPG)
+///   contact_threshold: 0.25  # foot signal ≥ this counts as ground contact (agreement metric)
+///   world: { robot: {...}, terrain: {...}, sensors: {...}, start: {...}, ... }
+///   agent: { cpg: {...} }
+/// @endcode
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "neurohex/cpg/gait.hpp"
+#include "neurohex/experiment/cpg_agent.hpp"
+#include "neurohex/sim/world.hpp"
+
+namespace neurohex::experiment {
+
+/// The gait SPEC §6 uses for a scenario: flat tripod, gap caterpillar, obstacle and stairs
+/// wave, uneven tetrapod.
+cpg::Gait default_gait(sim::TerrainKind scenario);
+
+/// The agent-side params that live under `agent:` (the gait is a top-level key).
+struct AgentConfig {
+  cpg::CpgParams cpg;
+  template <class V>
+  void visit_fields(V& v) {
+    v("cpg", cpg);
+  }
+};
+
+/// One run.
+struct RunConfig {
+  sim::TerrainKind scenario = sim::TerrainKind::Flat;
+  std::string gait;                 ///< "" = default_gait(scenario)
+  long long steps = 0;              ///< 0 = the scenario's time limit / control step
+  long long seed = 1;               ///< ≥ 0
+  bool adaptation = false;          ///< requested; runs are pure CPG until the forward models exist
+  double contact_threshold = 0.25;  ///< [choose] see contact_agreement.hpp
+  sim::WorldParams world;           ///< world.terrain.kind is overwritten by `scenario`
+  AgentConfig agent;
+
+  /// The gait actually used.
+  cpg::Gait resolved_gait() const;
+  /// The number of steps actually run.
+  long long resolved_steps() const;
+  /// Validates everything (InputError naming the key); call before the simulation starts.
+  void validate(std::string_view where) const;
+
+  template <class V>
+  void visit_fields(V& v) {
+    v("scenario", scenario);
+    v("gait", gait);
+    v("steps", steps);
+    v("seed", seed);
+    v("adaptation", adaptation);
+    v("contact_threshold", contact_threshold);
+    v("world", world);
+    v("agent", agent);
+  }
+};
+
+/// Reads a YAML config file into `config` (keys present override; unknown keys → InputError).
+void load_run_config(const std::string& path, RunConfig& config);
+/// The resolved config as YAML text (scenario, gait and steps filled in).
+std::string resolved_config_yaml(const RunConfig& config);
+
+}  // namespace neurohex::experiment

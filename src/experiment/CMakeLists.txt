@@ -1,0 +1,12 @@
+add_library(neurohex_experiment
+  cpg_agent.cpp
+  run_config.cpp
+  contact_agreement.cpp
+  metrics.cpp
+  series_log.cpp
+  progress.cpp
+  runner.cpp
+  recorder.cpp)
+target_include_directories(neurohex_experiment PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(neurohex_experiment
+  PUBLIC neurohex_core neurohex_sim neurohex_cpg neurohex_render nlohmann_json::nlohmann_json)

@@ -1,0 +1,67 @@
+#include "neurohex/experiment/run_config.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "neurohex/core/config.hpp"
+#include "neurohex/core/validate.hpp"
+
+namespace neurohex::experiment {
+
+namespace {
+constexpr long long kMaxSteps = 10'000'000;
+}
+
+cpg::Gait default_gait(sim::TerrainKind scenario) {
+  switch (scenario) {
+    case sim::TerrainKind::Flat:
+      return cpg::Gait::Tripod;
+    case sim::TerrainKind::Gap:
+      return cpg::Gait::Caterpillar;
+    case sim::TerrainKind::Obstacle:
+    case sim::TerrainKind::Stairs:
+      return cpg::Gait::Wave;
+    case sim::TerrainKind::Uneven:
+      return cpg::Gait::Tetrapod;
+  }
+  return cpg::Gait::Tripod;
+}
+
+cpg::Gait RunConfig::resolved_gait() const {
+  return gait.empty() ? default_gait(scenario) : cpg::parse_gait(gait);
+}
+
+long long RunConfig::resolved_steps() const {
+  if (steps > 0) return steps;
+  sim::TerrainParams t = world.terrain;
+  t.kind = scenario;
+  return std::llround(sim::terrain_layout(t).time_limit_s / kControlStepS);
+}
+
+void RunConfig::validate(std::string_view where) const {
+  const std::string w(where);
+  resolved_gait();  // throws InputError for an unknown gait
+  require_in(w, "steps", static_cast<double>(steps), 0.0, static_cast<double>(kMaxSteps));
+  require_at_least(w, "seed", seed, 0);
+  require_in(w, "contact_threshold", contact_threshold, 0.0, 1.0, Bounds::Open);
+  sim::WorldParams wp = world;
+  wp.terrain.kind = scenario;
+  wp.validate(w + ".world");
+  agent.cpg.validate(w + ".agent.cpg");
+}
+
+void load_run_config(const std::string& path, RunConfig& config) {
+  load_params(load_yaml_file(path), path, config);
+}
+
+std::string resolved_config_yaml(const RunConfig& config) {
+  RunConfig r = config;
+  r.gait = std::string(cpg::gait_name(config.resolved_gait()));
+  r.steps = config.resolved_steps();
+  r.world.terrain.kind = config.scenario;
+  YAML::Emitter out;
+  out << params_to_yaml(r);
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace neurohex::experiment

@@ -1,0 +1,191 @@
+#include "neurohex/experiment/runner.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+
+#include "neurohex/core/atomic_file.hpp"
+#include "neurohex/core/error.hpp"
+#include "neurohex/experiment/progress.hpp"
+#include "neurohex/experiment/series_log.hpp"
+#include "neurohex/sim/success.hpp"
+
+namespace neurohex::experiment {
+
+namespace {
+
+using Json = nlohmann::json;
+
+Json optional_json(const std::optional<double>& v) {
+  return v ? Json(*v) : Json(nullptr);
+}
+
+Json terrain_json(const RunConfig& c, const sim::TerrainLayout& l) {
+  const sim::TerrainParams& t = c.world.terrain;
+  Json j{{"feature_start_x_m", l.feature_start_x_m},
+         {"feature_end_x_m", l.feature_end_x_m},
+         {"top_z_m", l.top_z_m},
+         {"success_margin_m", l.success_margin_m},
+         {"time_limit_s", l.time_limit_s},
+         {"feature_width_m", t.feature_width_m}};
+  switch (c.scenario) {
+    case sim::TerrainKind::Flat:
+      break;
+    case sim::TerrainKind::Gap:
+      j["gap_width_m"] = t.gap_width_m;
+      j["gap_floor_depth_m"] = t.gap_floor_depth_m;
+      break;
+    case sim::TerrainKind::Obstacle:
+      j["obstacle_height_m"] = t.obstacle_height_m;
+      j["obstacle_depth_m"] = t.obstacle_depth_m;
+      break;
+    case sim::TerrainKind::Stairs:
+      j["stairs_steps"] = t.stairs_steps;
+      j["stairs_rise_m"] = t.stairs_rise_m;
+      j["stairs_tread_m"] = t.stairs_tread_m;
+      j["stairs_landing_m"] = t.stairs_landing_m;
+      break;
+    case sim::TerrainKind::Uneven:
+      j["relief_m"] = t.uneven_relief_m;
+      j["patch_length_m"] = t.uneven_length_m;
+      j["cell_m"] = t.uneven_cell_m;
+      break;
+  }
+  return j;
+}
+
+Json summary_json(const RunConfig& c, const RunResult& r) {
+  const WalkMetrics& m = r.metrics;
+  const sim::RobotParams& robot = c.world.robot;
+  Json j;
+  j["scenario"] = std::string(sim::terrain_name(c.scenario));
+  j["gait"] = std::string(cpg::gait_name(c.resolved_gait()));
+  j["seed"] = c.seed;
+  j["adaptation"] = false;  // forward models not available yet: every run is the pure CPG
+  j["adaptation_requested"] = c.adaptation;
+  j["status"] = r.status;
+  j["error"] = r.error.empty() ? Json(nullptr) : Json(r.error);
+  j["steps"] = r.steps_done;
+  j["steps_requested"] = c.resolved_steps();
+  j["sim_time_s"] = r.sim_time_s;
+  j["wall_time_s"] = r.wall_time_s;
+  j["realtime_factor"] = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
+  j["distance_m"] = m.distance_m;
+  j["lateral_drift_m"] = m.lateral_drift_m;
+  j["heading_change_deg"] = m.heading_change_deg;
+  j["max_roll_deg"] = m.max_roll_deg;
+  j["max_pitch_deg"] = m.max_pitch_deg;
+  j["flipped"] = r.flipped;
+  j["energy_j"] = m.energy_j;
+  j["cost_of_transport"] = optional_json(m.cost_of_transport);
+  j["success"] = r.success ? Json(*r.success) : Json(nullptr);
+  j["success_time_s"] = optional_json(r.success_time_s);
+  j["rear_com_final"] = {{"x_m", m.rear_com_final_m[0]}, {"z_m", m.rear_com_final_m[2]}};
+  j["start"] = {{"x_m", r.start.x_m},
+                {"y_m", r.start.y_m},
+                {"heading_deg", r.start.heading_deg},
+                {"distance_m", r.start.distance_m}};
+  j["terrain"] = terrain_json(c, r.layout);
+  j["robot"] = {{"mass_kg", r.mass_kg},
+                {"leg_torque_limit_nm", robot.leg_torque_limit_nm},
+                {"bj_torque_limit_nm", robot.bj_torque_limit_nm},
+                {"max_joint_speed_rad_s", robot.max_joint_speed_rad_s},
+                {"foot_friction", robot.foot_friction},
+                {"timestep_s", robot.timestep_s()}};
+  j["contact_agreement"] = {{"threshold", c.contact_threshold},
+                            {"best_lag_steps", r.agreement.best_lag_steps},
+                            {"best_fraction", r.agreement.best_fraction},
+                            {"zero_lag_fraction", r.agreement.zero_lag_fraction},
+                            {"fraction_by_lag", r.agreement.fraction_by_lag}};
+  return j;
+}
+
+}  // namespace
+
+std::unique_ptr<Agent> make_agent(const RunConfig& config) {
+  CpgAgentParams p;
+  p.gait = config.resolved_gait();
+  p.cpg = config.agent.cpg;
+  return std::make_unique<CpgAgent>(p);
+}
+
+RunResult run_scenario(const RunConfig& config, const RunOptions& options) {
+  config.validate("run");
+  auto agent = make_agent(config);
+  return run_scenario(config, *agent, options);
+}
+
+RunResult run_scenario(const RunConfig& config, Agent& agent, const RunOptions& options) {
+  config.validate("run");
+  sim::WorldParams wp = config.world;
+  wp.terrain.kind = config.scenario;
+  sim::World world(wp);
+  const long steps = static_cast<long>(config.resolved_steps());
+  const auto seed = static_cast<std::uint64_t>(config.seed);
+
+  RunResult r;
+  r.layout = world.layout();
+  r.mass_kg = world.mass_kg();
+  sim::SuccessJudge judge(config.scenario, world.layout());
+  ContactAgreementMeter agreement(config.contact_threshold, steps);
+  SeriesLog log(options.record_series ? steps : 0);
+  ProgressBar bar(fmt::format("{} {}", sim::terrain_name(config.scenario),
+                              cpg::gait_name(config.resolved_gait())),
+                  steps, options.progress && stderr_is_terminal());
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    SensorFrame frame = world.reset(seed);
+    r.start = world.start();
+    agent.reset(seed);
+    MetricsMeter meter(world);
+    if (options.observer) options.observer->on_step(world, 0);
+    for (long t = 1; t <= steps; ++t) {
+      const MotorCommand command = agent.step(frame);
+      const AgentReport report = agent.report();
+      frame = world.step(command);
+      const sim::BodyPose pose = world.body_pose();
+      meter.observe(world);
+      judge.observe(pose, frame.time_s);
+      if (report.has_stance) agreement.add(report.stance, frame.foot_contact);
+      if (options.record_series) log.add(t, command, frame, report.stance, pose);
+      if (options.observer) options.observer->on_step(world, t);
+      r.steps_done = t;
+      r.metrics = meter.metrics();
+      bar.update(t);
+    }
+  } catch (const sim::SimulationError& e) {
+    r.status = "unstable";
+    r.error = e.what();
+  }
+  bar.finish();
+  if (options.observer) options.observer->finish();
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.sim_time_s = static_cast<double>(r.steps_done) * kControlStepS;
+  r.flipped = judge.flipped();
+  r.success = judge.success();
+  if (r.status != "ok" && r.success) r.success = false;
+  r.success_time_s = judge.reached_at_s();
+  r.agreement = agreement.result(options.agreement_max_lag, options.agreement_skip_steps);
+  r.series_csv = log.text();
+  r.summary = summary_json(config, r);
+  return r;
+}
+
+void write_run_outputs(const std::filesystem::path& dir, const RunConfig& config,
+                       const RunResult& result) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec)
+    throw InputError(fmt::format("cannot create output folder {}: {}", dir.string(), ec.message()));
+  write_file_atomically(dir / "config.yaml", resolved_config_yaml(config));
+  write_file_atomically(dir / "series.csv", result.series_csv);
+  write_file_atomically(dir / "summary.json", result.summary.dump(2) + "\n");
+}
+
+int run_exit_code(const RunResult& result) {
+  if (result.status != "ok") return kExitFailed;
+  if (result.success.has_value() && !*result.success) return kExitFailed;
+  return kExitOk;
+}
+
+}  // namespace neurohex::experiment
