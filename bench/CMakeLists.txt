@@ -5,3 +5,6 @@ foreach(layer reservoir cpg sim render control experiment sweep)
     target_link_libraries(bench_${layer} PRIVATE neurohex_${layer} benchmark::benchmark)
   endif()
 endforeach()
+if(TARGET bench_sim)
+  target_link_libraries(bench_sim PRIVATE neurohex_cpg)  # closed-loop step with the CPG
+endif()

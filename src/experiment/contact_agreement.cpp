@@ -29,7 +29,8 @@ ContactAgreement ContactAgreementMeter::result(int max_lag, long skip) const {
       for (int i = 0; i < kLegCount; ++i) agree += s[i] == c[i] ? 1 : 0;
       total += kLegCount;
     }
-    r.fraction_by_lag.push_back(total > 0 ? static_cast<double>(agree) / static_cast<double>(total) : 0.0);
+    r.fraction_by_lag.push_back(total > 0 ? static_cast<double>(agree) / static_cast<double>(total)
+                                          : 0.0);
   }
   const auto best = std::max_element(r.fraction_by_lag.begin(), r.fraction_by_lag.end());
   r.best_lag_steps = static_cast<int>(best - r.fraction_by_lag.begin());

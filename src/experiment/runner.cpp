@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <ctime>
 
 #include "neurohex/core/atomic_file.hpp"
 #include "neurohex/core/error.hpp"
@@ -70,6 +71,8 @@ Json summary_json(const RunConfig& c, const RunResult& r) {
   j["sim_time_s"] = r.sim_time_s;
   j["wall_time_s"] = r.wall_time_s;
   j["realtime_factor"] = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
+  j["cpu_time_s"] = r.cpu_time_s;
+  j["cpu_realtime_factor"] = r.cpu_time_s > 0 ? r.sim_time_s / r.cpu_time_s : 0.0;
   j["distance_m"] = m.distance_m;
   j["lateral_drift_m"] = m.lateral_drift_m;
   j["heading_change_deg"] = m.heading_change_deg;
@@ -133,6 +136,7 @@ RunResult run_scenario(const RunConfig& config, Agent& agent, const RunOptions& 
                               cpg::gait_name(config.resolved_gait())),
                   steps, options.progress && stderr_is_terminal());
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
   try {
     SensorFrame frame = world.reset(seed);
     r.start = world.start();
@@ -160,6 +164,7 @@ RunResult run_scenario(const RunConfig& config, Agent& agent, const RunOptions& 
   bar.finish();
   if (options.observer) options.observer->finish();
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.cpu_time_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   r.sim_time_s = static_cast<double>(r.steps_done) * kControlStepS;
   r.flipped = judge.flipped();
   r.success = judge.success();

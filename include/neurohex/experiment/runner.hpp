@@ -56,6 +56,7 @@ struct RunResult {
   long steps_done = 0;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
+  double cpu_time_s = 0.0;  ///< process CPU time of the loop (machine-load independent)
   WalkMetrics metrics;
   bool flipped = false;
   std::optional<bool> success;  ///< nullopt for flat

@@ -1,0 +1,68 @@
+#pragma once
+/// @file adaptive_agent.hpp
+/// The adaptive controller of control/ (CPG + six reservoir forward models + reflexes +
+/// backbone control) as an Agent, with the per-run statistics the summary reports: each leg's
+/// forward-model NRMSE, how often each reflex acted, the BJ extremes.
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "neurohex/control/controller.hpp"
+#include "neurohex/experiment/agent.hpp"
+
+namespace neurohex::experiment {
+
+/// Running statistics of one leg's prediction against its foot signal (Welford).
+struct PredictionStats {
+  long n = 0;
+  double mean = 0.0;
+  double m2 = 0.0;  ///< Σ (d − mean)²
+  double sq_error = 0.0;
+  void add(double target, double prediction);
+  /// RMSE / std of the target; NaN when undefined (no steps or a constant target).
+  double nrmse() const;
+};
+
+class AdaptiveAgent final : public Agent {
+ public:
+  /// Takes ownership of a constructed controller. `stats_skip_steps` leading steps are left
+  /// out of the NRMSE (filters charging after reset).
+  AdaptiveAgent(std::unique_ptr<control::Controller> controller, long stats_skip_steps);
+
+  void reset(std::uint64_t seed) override;
+  MotorCommand step(const SensorFrame& frame) override;
+  AgentReport report() const override { return report_; }
+  std::string name() const override;
+
+  /// Extra CSV columns (after the runner's own): per leg prediction, actual foot signal,
+  /// error, A, A_prev, E and the applied offsets; then the BJ command.
+  std::string csv_header() const;
+  void append_csv(std::string& row) const;
+  /// fm_nrmse, searching_events, elevation_events, bj_max_deg, bj_min_deg, ablation.
+  void add_summary(nlohmann::json& summary) const;
+
+  const control::Controller& controller() const { return *controller_; }
+  control::Controller& controller() { return *controller_; }
+
+ private:
+  std::unique_ptr<control::Controller> controller_;
+  long skip_steps_;
+  long steps_ = 0;
+  AgentReport report_;
+  std::array<PredictionStats, kLegCount> stats_{};
+  std::array<long, kLegCount> searching_events_{};
+  std::array<long, kLegCount> elevation_events_{};
+  std::array<bool, kLegCount> was_searching_{};
+  std::array<bool, kLegCount> was_elevating_{};
+  double bj_max_deg_ = -1e9;
+  double bj_min_deg_ = 1e9;
+};
+
+/// The ablation a controller runs, as a name: "full", "pure_cpg", "no_reflexes", "no_backbone",
+/// "template" (and combinations joined by '+').
+std::string ablation_name(const control::ControllerParams& params);
+
+}  // namespace neurohex::experiment

@@ -1,0 +1,64 @@
+#pragma once
+/// @file training.hpp
+/// The training protocol of SPEC §3.4: the robot walks flat ground with wave, tetrapod and
+/// caterpillar in turn (steps_per_gait each), its six forward models learning online from the
+/// pure CPG's efference copies and the felt foot contacts; then it walks each gait again with
+/// learning off and every leg's NRMSE of prediction against the foot signal is measured.
+///
+/// Protocols:
+/// - **gated** (default): only the active gait's output is trained and read; one set of
+///   networks serves all gaits without reloading.
+/// - **paper**: the active output is trained toward the foot signal, the others toward 0, and
+///   the prediction is their sum; at the end of each gait the readout is stored and later
+///   recalled for that gait. The stored readouts are folded into an equivalent gated readout
+///   (row g = Σ_j W_out^(g)[j]), so the saved file predicts exactly what the recalled snapshot
+///   would. The evaluation also reports the final, un-recalled paper readout, which shows how
+///   later gaits push earlier outputs toward zero.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "neurohex/control/controller.hpp"
+#include "neurohex/sim/world.hpp"
+
+namespace neurohex::experiment {
+
+enum class TrainProtocol { Gated, Paper };
+std::span<const std::pair<TrainProtocol, std::string_view>> enum_names(TrainProtocol);
+
+struct TrainConfig {
+  TrainProtocol protocol = TrainProtocol::Gated;
+  long steps_per_gait = 2500;   ///< SPEC §3.4
+  long eval_steps = 500;        ///< issue 5
+  long transition_steps = 150;  ///< after a gait change, walk without learning or scoring
+  long weight_log_every = 10;   ///< Fig. 4 sampling of R1's readout weights (steps)
+  long long seed = 1;
+  sim::WorldParams world;  ///< flat ground
+  control::ControllerParams controller;
+
+  void validate(const std::string& where) const;
+};
+
+/// What training produced.
+struct TrainResult {
+  std::unique_ptr<control::Controller> controller;  ///< trained, learning off
+  /// NRMSE per gait (rows: wave, tetrapod, caterpillar) and leg (R1 … L3).
+  std::vector<std::array<double, kLegCount>> nrmse;
+  /// Paper protocol only: the same with the final (un-recalled) summed readout.
+  std::vector<std::array<double, kLegCount>> nrmse_unrecalled;
+  std::string weights_csv;  ///< step, gait, output, w0 … w(N−1) of R1 (Fig. 4)
+  nlohmann::json log;       ///< the training log (config, NRMSE, timing)
+  double wall_time_s = 0.0;
+};
+
+/// Runs the protocol. Throws InputError for a bad config, NumericalError on an instability.
+TrainResult train_forward_models(const TrainConfig& config, bool progress);
+
+/// Writes the weights to `path` (atomically) and the log next to it:
+/// `<path>.log.json` and `<path>.weights.csv`.
+void write_training_outputs(const std::filesystem::path& path, const TrainConfig& config,
+                            const TrainResult& result);
+
+}  // namespace neurohex::experiment

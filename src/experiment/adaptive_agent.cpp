@@ -1,0 +1,113 @@
+#include "neurohex/experiment/adaptive_agent.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace neurohex::experiment {
+
+void PredictionStats::add(double target, double prediction) {
+  ++n;
+  const double delta = target - mean;
+  mean += delta / static_cast<double>(n);
+  m2 += delta * (target - mean);
+  sq_error += (prediction - target) * (prediction - target);
+}
+
+double PredictionStats::nrmse() const {
+  if (n == 0 || m2 <= 0.0) return std::numeric_limits<double>::quiet_NaN();
+  return std::sqrt(sq_error / static_cast<double>(n)) / std::sqrt(m2 / static_cast<double>(n));
+}
+
+std::string ablation_name(const control::ControllerParams& p) {
+  std::string name;
+  const auto add = [&name](const char* part) {
+    name += name.empty() ? part : std::string("+") + part;
+  };
+  if (!p.ablation.adaptation) add("pure_cpg");
+  if (p.ablation.adaptation && !p.ablation.reflexes) add("no_reflexes");
+  if (p.ablation.adaptation && !p.ablation.backbone) add("no_backbone");
+  if (p.forward_model.predictor == control::Predictor::Template) add("template");
+  return name.empty() ? "full" : name;
+}
+
+AdaptiveAgent::AdaptiveAgent(std::unique_ptr<control::Controller> controller, long stats_skip_steps)
+    : controller_(std::move(controller)), skip_steps_(stats_skip_steps) {
+  report_.has_stance = true;
+}
+
+std::string AdaptiveAgent::name() const {
+  return "adaptive:" + ablation_name(controller_->params());
+}
+
+void AdaptiveAgent::reset(std::uint64_t) {
+  steps_ = 0;
+}
+
+MotorCommand AdaptiveAgent::step(const SensorFrame& frame) {
+  const MotorCommand command = controller_->step(frame);
+  const auto& t = controller_->telemetry();
+  for (std::size_t i = 0; i < kLegCount; ++i) {
+    const auto& leg = t.legs[i];
+    report_.stance[i] = leg.stance;
+    if (steps_ >= skip_steps_) stats_[i].add(leg.fm.target, leg.fm.prediction);
+    if (leg.reflex.searching && !was_searching_[i]) ++searching_events_[i];
+    if (leg.reflex.elevate && !was_elevating_[i]) ++elevation_events_[i];
+    was_searching_[i] = leg.reflex.searching;
+    was_elevating_[i] = leg.reflex.elevate;
+  }
+  const double bj_deg = frame.joint_angle_rad[kBackboneJoint] * 180.0 / std::numbers::pi;
+  bj_max_deg_ = std::max(bj_max_deg_, bj_deg);
+  bj_min_deg_ = std::min(bj_min_deg_, bj_deg);
+  ++steps_;
+  return command;
+}
+
+std::string AdaptiveAgent::csv_header() const {
+  std::string h;
+  for (const Leg leg : kAllLegs) {
+    const auto n = leg_name(leg);
+    for (const char* col : {"pred", "foot", "error", "A", "A_prev", "E", "off_ctr_deg",
+                            "off_fti_deg", "elevate", "off_tc_max_deg", "off_fti_max_deg"}) {
+      h += fmt::format(",{}.{}", col, n);
+    }
+  }
+  h += ",bj.command_deg";
+  return h;
+}
+
+void AdaptiveAgent::append_csv(std::string& row) const {
+  const auto& t = controller_->telemetry();
+  for (const auto& leg : t.legs) {
+    row += fmt::format(",{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.4g},{:.4g},{},{:.4g},{:.4g}",
+                       leg.fm.prediction, leg.fm.target, leg.fm.filtered_error, leg.drive,
+                       leg.drive_prev, leg.elevation, leg.reflex.ctr_offset_deg,
+                       leg.reflex.fti_offset_deg, leg.reflex.elevate ? 1 : 0, leg.tc_max_shift_deg,
+                       leg.fti_max_shift_deg);
+  }
+  row += fmt::format(",{:.4g}", t.bj_command * controller_->params().cpg.joints.bj_range_deg);
+}
+
+void AdaptiveAgent::add_summary(nlohmann::json& summary) const {
+  nlohmann::json nrmse = nlohmann::json::object();
+  nlohmann::json searching = nlohmann::json::object();
+  nlohmann::json elevation = nlohmann::json::object();
+  for (const Leg leg : kAllLegs) {
+    const auto i = static_cast<std::size_t>(leg_index(leg));
+    const std::string n(leg_name(leg));
+    const double e = stats_[i].nrmse();
+    nrmse[n] = std::isfinite(e) ? nlohmann::json(e) : nlohmann::json(nullptr);
+    searching[n] = searching_events_[i];
+    elevation[n] = elevation_events_[i];
+  }
+  summary["fm_nrmse"] = nrmse;
+  summary["searching_events"] = searching;
+  summary["elevation_events"] = elevation;
+  summary["bj_max_deg"] = steps_ > 0 ? bj_max_deg_ : 0.0;
+  summary["bj_min_deg"] = steps_ > 0 ? bj_min_deg_ : 0.0;
+  summary["ablation"] = ablation_name(controller_->params());
+}
+
+}  // namespace neurohex::experiment

@@ -1,0 +1,219 @@
+#include "neurohex/experiment/training.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "neurohex/control/weights_file.hpp"
+#include "neurohex/core/atomic_file.hpp"
+#include "neurohex/core/config.hpp"
+#include "neurohex/core/validate.hpp"
+#include "neurohex/experiment/adaptive_agent.hpp"
+#include "neurohex/experiment/progress.hpp"
+
+namespace neurohex::experiment {
+
+namespace {
+constexpr std::array<std::pair<TrainProtocol, std::string_view>, 2> kProtocolNames = {
+    {{TrainProtocol::Gated, "gated"}, {TrainProtocol::Paper, "paper"}}};
+
+using Snapshot = std::array<Eigen::MatrixXd, kLegCount>;
+
+/// The robot, its controller and the current frame, walking.
+struct Walk {
+  sim::World& world;
+  control::Controller& controller;
+  SensorFrame frame;
+  long step = 0;
+
+  template <class OnStep>
+  void steps(long n, OnStep&& on_step) {
+    for (long i = 0; i < n; ++i) {
+      frame = world.step(controller.step(frame));
+      ++step;
+      on_step();
+    }
+  }
+  void steps(long n) {
+    steps(n, [] {});
+  }
+};
+
+Snapshot readouts(const control::Controller& c) {
+  Snapshot s;
+  for (std::size_t i = 0; i < kLegCount; ++i) s[i] = c.models()[i].network().readout().weights();
+  return s;
+}
+
+void set_readouts(control::Controller& c, const Snapshot& s) {
+  for (std::size_t i = 0; i < kLegCount; ++i) {
+    auto& readout = c.models()[i].network().readout();
+    std::vector<Eigen::MatrixXd> cov;
+    for (int k = 0; k < readout.covariance_count(); ++k) cov.push_back(readout.covariance(k));
+    readout.set(s[i], cov);
+  }
+}
+
+void log_weights(std::string& csv, const control::Controller& c, long step, cpg::Gait gait) {
+  const auto& w = c.models()[leg_index(Leg::R1)].network().readout().weights();
+  for (Eigen::Index j = 0; j < w.rows(); ++j) {
+    csv += fmt::format("{},{},{}", step, cpg::gait_name(gait), j);
+    for (Eigen::Index k = 0; k < w.cols(); ++k) csv += fmt::format(",{:.6g}", w(j, k));
+    csv += '\n';
+  }
+}
+
+std::string weights_header(const control::Controller& c) {
+  std::string h = "step,gait,output";
+  for (int k = 0; k < c.models()[0].network().size(); ++k) h += fmt::format(",w{}", k);
+  return h + "\n";
+}
+
+std::array<double, kLegCount> evaluate(Walk& walk, const TrainConfig& config, cpg::Gait gait) {
+  walk.controller.set_gait(gait);
+  walk.steps(config.transition_steps);
+  std::array<PredictionStats, kLegCount> stats{};
+  walk.steps(config.eval_steps, [&] {
+    const auto& t = walk.controller.telemetry();
+    for (std::size_t i = 0; i < kLegCount; ++i)
+      stats[i].add(t.legs[i].fm.target, t.legs[i].fm.prediction);
+  });
+  std::array<double, kLegCount> out{};
+  for (std::size_t i = 0; i < kLegCount; ++i) out[i] = stats[i].nrmse();
+  return out;
+}
+
+/// Paper protocol: fold the per-gait snapshots into a gated readout (row g = Σ_j W^(g)[j]).
+control::LegNetworks fold_paper_readouts(const control::Controller& c,
+                                         const std::vector<Snapshot>& snapshots) {
+  std::array<const reservoir::Esn*, kLegCount> ptrs{};
+  for (std::size_t i = 0; i < kLegCount; ++i) ptrs[i] = &c.models()[i].network();
+  auto nets = control::weights_from_json(control::weights_to_json(ptrs, "{}"), "training");
+  for (std::size_t i = 0; i < kLegCount; ++i) {
+    auto& readout = nets[i].readout();
+    Eigen::MatrixXd folded = readout.weights();
+    for (std::size_t g = 0; g < snapshots.size(); ++g) {
+      folded.row(static_cast<Eigen::Index>(g)) = snapshots[g][i].colwise().sum();
+    }
+    std::vector<Eigen::MatrixXd> cov;
+    for (int k = 0; k < readout.covariance_count(); ++k) cov.push_back(readout.covariance(k));
+    readout.set(folded, cov);
+    auto params = nets[i].params();
+    params.readout.mode = reservoir::ReadoutMode::Gated;
+    nets[i] = reservoir::Esn(params, nets[i].reservoir(), nets[i].readout(), nets[i].seed());
+  }
+  return nets;
+}
+
+nlohmann::json nrmse_json(const std::vector<std::array<double, kLegCount>>& table) {
+  nlohmann::json out = nlohmann::json::object();
+  for (std::size_t g = 0; g < table.size(); ++g) {
+    nlohmann::json legs = nlohmann::json::object();
+    for (const Leg leg : kAllLegs) {
+      const double v = table[g][static_cast<std::size_t>(leg_index(leg))];
+      legs[std::string(leg_name(leg))] =
+          std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+    }
+    out[std::string(cpg::gait_name(control::kTrainedGaits[g]))] = legs;
+  }
+  return out;
+}
+}  // namespace
+
+std::span<const std::pair<TrainProtocol, std::string_view>> enum_names(TrainProtocol) {
+  return kProtocolNames;
+}
+
+void TrainConfig::validate(const std::string& where) const {
+  require_at_least(where, "steps_per_gait", steps_per_gait, 1);
+  require_at_least(where, "eval_steps", eval_steps, 1);
+  require_at_least(where, "transition_steps", transition_steps, 0);
+  require_at_least(where, "weight_log_every", weight_log_every, 1);
+  require_at_least(where, "seed", seed, 0);
+  world.validate(where + ".world");
+  controller.validate(where + ".controller");
+}
+
+TrainResult train_forward_models(const TrainConfig& config, bool progress) {
+  config.validate("train");
+  const auto t0 = std::chrono::steady_clock::now();
+  sim::WorldParams wp = config.world;
+  wp.terrain.kind = sim::TerrainKind::Flat;
+  sim::World world(wp);
+  control::ControllerParams cp = config.controller;
+  cp.ablation.adaptation = false;  // the pure CPG walks while the models learn
+  cp.forward_model.esn.readout.mode = config.protocol == TrainProtocol::Paper
+                                          ? reservoir::ReadoutMode::PaperSum
+                                          : reservoir::ReadoutMode::Gated;
+  const auto seed = static_cast<std::uint64_t>(config.seed);
+  auto controller = std::make_unique<control::Controller>(cp, control::kTrainedGaits[0], seed);
+  Walk walk{world, *controller, world.reset(seed)};
+  TrainResult result;
+  result.weights_csv = weights_header(*controller);
+  const long total = static_cast<long>(control::kTrainedGaits.size()) *
+                     (config.steps_per_gait + 2 * config.transition_steps + config.eval_steps);
+  ProgressBar bar("train", total, progress);
+  std::vector<Snapshot> snapshots;
+  for (const auto gait : control::kTrainedGaits) {
+    controller->set_gait(gait);
+    controller->set_learning(false);
+    walk.steps(config.transition_steps, [&] { bar.update(walk.step); });
+    controller->set_learning(true);
+    walk.steps(config.steps_per_gait, [&] {
+      bar.update(walk.step);
+      if (walk.step % config.weight_log_every == 0)
+        log_weights(result.weights_csv, *controller, walk.step, gait);
+    });
+    snapshots.push_back(readouts(*controller));
+  }
+  controller->set_learning(false);
+  if (config.protocol == TrainProtocol::Paper) {
+    for (const auto gait : control::kTrainedGaits) {
+      result.nrmse_unrecalled.push_back(evaluate(walk, config, gait));
+    }
+    const Snapshot final_readout = readouts(*controller);
+    for (std::size_t g = 0; g < snapshots.size(); ++g) {
+      set_readouts(*controller, snapshots[g]);  // recall the stored weights of this gait
+      result.nrmse.push_back(evaluate(walk, config, control::kTrainedGaits[g]));
+    }
+    set_readouts(*controller, final_readout);
+    auto folded = fold_paper_readouts(*controller, snapshots);
+    cp.forward_model.esn.readout.mode = reservoir::ReadoutMode::Gated;
+    controller = std::make_unique<control::Controller>(
+        cp, control::kTrainedGaits[0],
+        control::forward_models(cp.forward_model, std::move(folded)));
+  } else {
+    for (const auto gait : control::kTrainedGaits)
+      result.nrmse.push_back(evaluate(walk, config, gait));
+  }
+  bar.finish();
+  result.controller = std::move(controller);
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.log = {
+      {"protocol", std::string(kProtocolNames[config.protocol == TrainProtocol::Paper].second)},
+      {"seed", config.seed},
+      {"steps_per_gait", config.steps_per_gait},
+      {"eval_steps", config.eval_steps},
+      {"transition_steps", config.transition_steps},
+      {"gaits", {"wave", "tetrapod", "caterpillar"}},
+      {"nrmse", nrmse_json(result.nrmse)},
+      {"wall_time_s", result.wall_time_s},
+      {"sim_steps", walk.step}};
+  if (!result.nrmse_unrecalled.empty())
+    result.log["nrmse_unrecalled"] = nrmse_json(result.nrmse_unrecalled);
+  return result;
+}
+
+void write_training_outputs(const std::filesystem::path& path, const TrainConfig& config,
+                            const TrainResult& result) {
+  std::array<const reservoir::Esn*, kLegCount> ptrs{};
+  for (std::size_t i = 0; i < kLegCount; ++i) ptrs[i] = &result.controller->models()[i].network();
+  nlohmann::json meta = result.log;
+  meta["controller_yaml"] = YAML::Dump(params_to_yaml(config.controller));
+  control::save_weights(path, ptrs, meta.dump());
+  write_file_atomically(path.string() + ".log.json", result.log.dump(2) + "\n");
+  write_file_atomically(path.string() + ".weights.csv", result.weights_csv);
+}
+
+}  // namespace neurohex::experiment

@@ -1,0 +1,7 @@
+neurohex_add_test(test_experiment
+  SOURCES test_walking.cpp test_runner.cpp
+  LIBS neurohex_experiment)
+neurohex_add_test(test_cli_run
+  SOURCES test_cli_run.cpp
+  LIBS neurohex_experiment nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_run neurohex)

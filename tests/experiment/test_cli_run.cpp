@@ -1,0 +1,117 @@
+// `neurohex run` end to end: output files, --json, snapshots, and exit 2 (before simulating)
+// for every kind of bad input of issue 4.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "neurohex/render/renderer.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliResult {
+  int code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path scratch() {
+  const fs::path d = fs::temp_directory_path() / "neurohex_test_cli_run";
+  fs::create_directories(d);
+  return d;
+}
+
+CliResult run_cli(const std::string& args, const std::string& env = "") {
+  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
+  const std::string cmd = env + " " + NEUROHEX_CLI + std::string(" run ") + args + " >" +
+                          out.string() + " 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  CliResult r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+TEST(CliRun, WritesTheRunFolderAndPrintsJson) {
+  const fs::path dir = scratch() / "flat";
+  fs::remove_all(dir);
+  const CliResult r =
+      run_cli("--scenario flat --gait wave --steps 30 --seed 2 --json --out " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("scenario"), "flat");
+  EXPECT_EQ(j.at("gait"), "wave");
+  EXPECT_EQ(j.at("steps"), 30);
+  EXPECT_EQ(j.at("seed"), 2);
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir / "summary.json")), j);
+  EXPECT_TRUE(fs::exists(dir / "series.csv"));
+  EXPECT_NE(slurp(dir / "config.yaml").find("scenario: flat"), std::string::npos);
+}
+
+TEST(CliRun, TerrainSizeOptionsReachTheSummary) {
+  const fs::path dir = scratch() / "stairs";
+  const CliResult r = run_cli(
+      "--scenario stairs --stairs-steps 2 --stairs-rise 0.04 --steps 5 "
+      "--json --out " +
+      dir.string());
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;  // 5 steps: not successful
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("terrain").at("stairs_steps"), 2);
+  EXPECT_DOUBLE_EQ(j.at("terrain").at("stairs_rise_m").get<double>(), 0.04);
+  EXPECT_DOUBLE_EQ(j.at("terrain").at("top_z_m").get<double>(), 0.08);
+  EXPECT_EQ(j.at("success"), false);
+  EXPECT_EQ(r.code, 1) << "an unsuccessful scenario run exits 1";
+}
+
+TEST(CliRun, SnapshotIsAPng) {
+  if (!neurohex::render::egl_available()) GTEST_SKIP() << "no EGL on this machine";
+  const fs::path png = scratch() / "snap.png";
+  fs::remove(png);
+  const CliResult r = run_cli("--scenario uneven --steps 3 --snapshot 2:" + png.string() +
+                              " --out " + (scratch() / "snap").string());
+  ASSERT_EQ(r.code, 1) << r.err;  // 3 steps do not cross the patch
+  ASSERT_TRUE(fs::exists(png));
+  EXPECT_EQ(slurp(png).substr(1, 3), "PNG");
+}
+
+void expect_bad_input(const std::string& args, const std::string& needle,
+                      const std::string& env = "") {
+  const CliResult r = run_cli(args, env);
+  EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << args << "\n" << r.err;
+}
+
+TEST(CliRun, BadInputExitsWith2AndSaysWhy) {
+  const std::string out = " --out " + (scratch() / "bad").string();
+  expect_bad_input("--scenario moon" + out, "unknown scenario 'moon'");
+  expect_bad_input("--scenario gap --gap-width 1.5" + out, "--gap-width");
+  expect_bad_input("--scenario gap --gap-width -0.1" + out, "--gap-width");
+  expect_bad_input("--scenario obstacle --obstacle-height 0" + out, "--obstacle-height");
+  expect_bad_input("--scenario stairs --stairs-steps 0" + out, "--stairs-steps");
+  expect_bad_input("--scenario flat --gait gallop" + out, "gallop");
+  expect_bad_input("--scenario flat --steps 0" + out, "--steps");
+  expect_bad_input("--scenario flat --out /proc/neurohex_cannot_write",
+                   "/proc/neurohex_cannot_write");
+  const fs::path cfg = scratch() / "bad.yaml";
+  std::ofstream(cfg) << "scenario: flat\nworld:\n  robot:\n    leg_kp: 3\n";
+  expect_bad_input("--config " + cfg.string() + out, "leg_kp");
+  expect_bad_input("--scenario flat --steps 5 --video " + (scratch() / "v.mp4").string() + out,
+                   "ffmpeg", "PATH=/nonexistent");
+}
+
+}  // namespace
