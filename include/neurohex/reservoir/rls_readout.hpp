@@ -1,0 +1,97 @@
+#pragma once
+/// @file rls_readout.hpp
+/// A linear readout y = W_out·x with M outputs, trained online by recursive least squares with
+/// a forgetting factor (SPEC §3.3). Two ways to hold the inverse correlation matrix ρ:
+/// - shared (the paper protocol: every output is trained every step, so one ρ serves all);
+/// - one per output (the gait-gated readout: only the active output is trained, and its own ρ
+///   with it; a frozen output keeps its ρ, so it resumes exactly where it stopped). A single
+///   shared ρ does not work for gating: while output g is frozen, the shared ρ keeps absorbing
+///   the other gaits' data, and when g resumes it learns as if it had been trained toward its
+///   own frozen prediction all that time (measured: RMSE 0.2 instead of 0.0003 on a toy task).
+/// Per step, with the ρ of the output(s) being trained:
+///
+///     e_j = d_j − W_out,j·x                    (a-priori error of output j)
+///     k   = ρ·x / (λ_RLS + xᵀ·ρ·x)
+///     ρ   ← (ρ − k·xᵀ·ρ) / λ_eff
+///     W_out,j ← W_out,j + e_j·kᵀ               (only for the outputs being trained)
+///
+/// Numerics: ρ is stored as its lower triangle and updated by a symmetric rank-1 downdate, so it
+/// is symmetric by construction. Anti-wind-up (exponential forgetting): directions of ρ that x
+/// does not excite grow by 1/λ_RLS per step (to +inf after ≈ 7·10⁴ steps); every guard_interval
+/// updates, eigenvalues of ρ above ρ_max = max_covariance_ratio/β are clipped to ρ_max (an
+/// eigen-decomposition, skipped while trace(ρ) ≤ ρ_max). Forgetting stays fully active in the
+/// excited directions. Neither predict() nor train*() allocates.
+///
+/// @code
+///   neurohex::reservoir::RlsReadout readout(neurohex::reservoir::RlsParams{}, /*features=*/30,
+///                                           /*outputs=*/3);
+///   readout.train_one(x, /*output=*/1, /*target=*/d);   // x: Eigen::VectorXd of size 30
+///   double y1 = readout.predict(1, x);
+/// @endcode
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+
+#include <span>
+#include <vector>
+
+#include "neurohex/reservoir/params.hpp"
+
+namespace neurohex::reservoir {
+
+class RlsReadout {
+ public:
+  /// W_out = 0, ρ = I/β (one shared ρ, or one per output). Throws InputError for invalid
+  /// params, features or outputs < 1.
+  RlsReadout(const RlsParams& params, int features, int outputs, bool shared_covariance = true);
+
+  int features() const { return static_cast<int>(w_out_.cols()); }
+  int outputs() const { return static_cast<int>(w_out_.rows()); }
+  const RlsParams& params() const { return params_; }
+
+  /// Output j for features x.
+  double predict(int output, const Eigen::Ref<const Eigen::VectorXd>& x) const {
+    return w_out_.row(output).dot(x);
+  }
+
+  /// One RLS step that trains only output j toward target; the other outputs stay frozen
+  /// (and, with per-output covariances, so do their ρ).
+  void train_one(const Eigen::Ref<const Eigen::VectorXd>& x, int output, double target);
+
+  /// One RLS step that trains every output j toward targets[j] (targets.size() == outputs()).
+  void train_all(const Eigen::Ref<const Eigen::VectorXd>& x, std::span<const double> targets);
+
+  const Eigen::MatrixXd& weights() const { return w_out_; }  ///< W_out, M×N
+  /// True when all outputs share one ρ.
+  bool shared_covariance() const { return rho_.size() == 1; }
+  /// Number of ρ matrices (1 when shared, else outputs()).
+  int covariance_count() const { return static_cast<int>(rho_.size()); }
+  /// ρ number i as a full symmetric matrix (a copy; for inspection and saving).
+  Eigen::MatrixXd covariance(int i = 0) const;
+  /// ρ_max, the eigenvalue bound of the anti-wind-up guard.
+  double max_eigenvalue() const { return max_eigenvalue_; }
+
+  /// Restores a trained readout (model loading). Shapes and the count of ρ must match.
+  void set(const Eigen::MatrixXd& w_out, const std::vector<Eigen::MatrixXd>& covariances);
+
+ private:
+  /// Computes the gain k from x and updates ρ number i.
+  void update_gain(const Eigen::Ref<const Eigen::VectorXd>& x, std::size_t i);
+  /// Clips the eigenvalues of rho to max_eigenvalue_ (no allocation: preallocated solver).
+  void clip_eigenvalues(Eigen::MatrixXd& rho);
+  /// Adds regularising information on coordinate c of ρ number i (one Sherman–Morrison step).
+  void add_information(std::size_t i, Eigen::Index c);
+
+  RlsParams params_;
+  double max_eigenvalue_ = 0.0;
+  Eigen::MatrixXd w_out_;             ///< M×N
+  std::vector<Eigen::MatrixXd> rho_;  ///< N×N each; only the lower triangle is meaningful
+  Eigen::VectorXd rho_x_;             ///< ρ·x, work vector
+  Eigen::VectorXd gain_;              ///< k, work vector
+  Eigen::Index next_coordinate_ = 0;  ///< coordinate of the next regularising update
+  std::vector<long long> updates_;    ///< updates of each ρ (drives the guard interval)
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen_;  ///< preallocated for the guard
+  Eigen::MatrixXd work_;                                  ///< guard work matrix
+  Eigen::VectorXd clipped_;                               ///< guard work vector
+};
+
+}  // namespace neurohex::reservoir
