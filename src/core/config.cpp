@@ -31,14 +31,17 @@ void Reader::finish() const {
 
 }  // namespace config_detail
 
-YAML::Node load_yaml_file(const std::string& path) {
-  const std::string text = read_text_file(path);
+YAML::Node parse_yaml(std::string_view text, std::string_view source) {
   try {
-    return YAML::Load(text);
+    return YAML::Load(std::string(text));
   } catch (const YAML::ParserException& e) {
-    throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", path, e.mark.line + 1,
+    throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", source, e.mark.line + 1,
                                  e.mark.column + 1, e.msg));
   }
+}
+
+YAML::Node load_yaml_file(const std::string& path) {
+  return parse_yaml(read_text_file(path), path);
 }
 
 }  // namespace neurohex

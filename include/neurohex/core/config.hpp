@@ -186,6 +186,10 @@ YAML::Node params_to_yaml(const P& params) {
   return node;
 }
 
+/// Parses YAML text; `source` names it in messages. Throws InputError with the line and column
+/// on a syntax error (also for nesting too deep for the parser).
+YAML::Node parse_yaml(std::string_view text, std::string_view source);
+
 /// Parses a YAML file; throws InputError with the file name and line on a syntax error.
 YAML::Node load_yaml_file(const std::string& path);
 

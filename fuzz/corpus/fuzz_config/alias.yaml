@@ -1,0 +1,2 @@
+base: &b {w_self: 1.2}
+oscillator: *b

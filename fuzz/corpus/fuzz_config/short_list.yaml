@@ -1,0 +1,2 @@
+oscillator:
+  initial_output: [0.1]

@@ -1,0 +1,3 @@
+scenario: stairs
+parameters:
+  a..b: [1]

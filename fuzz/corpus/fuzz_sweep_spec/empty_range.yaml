@@ -1,0 +1,3 @@
+scenario: obstacle
+parameters:
+  a.b: {from: 1, to: 0, step: 1}

@@ -1,0 +1,2 @@
+scenario: uneven
+config: missing.yaml

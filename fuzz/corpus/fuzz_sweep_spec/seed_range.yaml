@@ -1,0 +1,2 @@
+scenario: flat
+seeds: {from: 1, count: 10}
