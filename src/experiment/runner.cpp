@@ -135,10 +135,13 @@ RunResult run_scenario(const RunConfig& config, Agent& agent, const RunOptions& 
   ProgressBar bar(fmt::format("{} {}", sim::terrain_name(config.scenario),
                               cpg::gait_name(config.resolved_gait())),
                   steps, options.progress && stderr_is_terminal());
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::clock_t cpu0 = std::clock();
+  // Timing covers the control loop (not the model build and the settling in reset).
+  auto t0 = std::chrono::steady_clock::now();
+  std::clock_t cpu0 = std::clock();
   try {
     SensorFrame frame = world.reset(seed);
+    t0 = std::chrono::steady_clock::now();
+    cpu0 = std::clock();
     r.start = world.start();
     agent.reset(seed);
     MetricsMeter meter(world);
