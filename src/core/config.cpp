@@ -21,7 +21,7 @@ void fail(std::string_view where, std::string_view key, std::string_view what) {
 
 void Reader::finish() const {
   for (const auto& item : node_) {
-    const auto key = item.first.as<std::string>();
+    const auto key = mapping_key(item.first, where_);
     if (std::find(known_.begin(), known_.end(), key) == known_.end()) {
       throw InputError(fmt::format("{}: unknown key '{}'; valid keys: {}", where_, key,
                                    join_names(known_)));
@@ -30,6 +30,14 @@ void Reader::finish() const {
 }
 
 }  // namespace config_detail
+
+std::string mapping_key(const YAML::Node& key, std::string_view where) {
+  if (!key.IsScalar() && !key.IsNull()) {
+    throw InputError(fmt::format("{}:{}:{}: a key must be plain text, not a list or mapping",
+                                 where, key.Mark().line + 1, key.Mark().column + 1));
+  }
+  return key.as<std::string>();
+}
 
 YAML::Node parse_yaml(std::string_view text, std::string_view source) {
   try {

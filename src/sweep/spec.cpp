@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "neurohex/core/config.hpp"
 #include "neurohex/core/error.hpp"
@@ -39,7 +40,7 @@ std::string format_number(double v) {
 std::vector<std::string> range_values(const YAML::Node& n, const std::string& source,
                                       const std::string& key) {
   for (const auto& item : n) {
-    const auto k = item.first.as<std::string>();
+    const auto k = mapping_key(item.first, source + ": " + key);
     if (k != "from" && k != "to" && k != "step") {
       fail(source, key, fmt::format("has unknown range key '{}'; valid: from, to, step", k));
     }
@@ -78,6 +79,13 @@ Parameter parse_parameter(const std::string& key, const YAML::Node& n, const std
     fail(source, where, "must be a list of values or a range {from, to, step}");
   }
   if (p.values.empty()) fail(source, where, "has no values");
+  for (const auto& v : p.values) {  // point_config() reads each value back as YAML
+    try {
+      YAML::Load(v);
+    } catch (const YAML::ParserException&) {
+      fail(source, where, fmt::format("value '{}' is not a valid YAML value", v));
+    }
+  }
   return p;
 }
 
@@ -93,7 +101,8 @@ std::vector<std::uint64_t> parse_seeds(const YAML::Node& n, const std::string& s
   } else if (n.IsMap() && n["from"] && n["count"] && n.size() == 2) {
     const auto from = scalar<long long>(n["from"], source, "seeds.from", "an integer ≥ 0");
     const auto count = scalar<long long>(n["count"], source, "seeds.count", "an integer ≥ 1");
-    if (from < 0 || count < 1 || count > static_cast<long long>(kMaxGridSize)) {
+    if (from < 0 || count < 1 || count > static_cast<long long>(kMaxGridSize) ||
+        from > std::numeric_limits<long long>::max() - (count - 1)) {
       fail(source, "seeds", fmt::format("needs from ≥ 0 and 1 ≤ count ≤ {}", kMaxGridSize));
     }
     for (long long i = 0; i < count; ++i) seeds.push_back(static_cast<std::uint64_t>(from + i));
@@ -106,7 +115,7 @@ std::vector<std::uint64_t> parse_seeds(const YAML::Node& n, const std::string& s
 
 void check_keys(const YAML::Node& root, const std::string& source) {
   for (const auto& item : root) {
-    const auto key = item.first.as<std::string>();
+    const auto key = mapping_key(item.first, source);
     if (std::find(kTopKeys.begin(), kTopKeys.end(), key) == kTopKeys.end()) {
       throw InputError(fmt::format("{}: unknown key '{}'; valid keys: {}", source, key,
                                    config_detail::join_names(kTopKeys)));
@@ -190,7 +199,8 @@ SweepSpec parse_spec(const std::string& text, const std::string& source,
   if (root["parameters"]) {
     if (!root["parameters"].IsMap()) fail(source, "parameters", "must be a mapping key: values");
     for (const auto& item : root["parameters"]) {
-      spec.parameters.push_back(parse_parameter(item.first.as<std::string>(), item.second, source));
+      spec.parameters.push_back(
+          parse_parameter(mapping_key(item.first, source + ": parameters"), item.second, source));
     }
   }
   spec.seeds = parse_seeds(root["seeds"], source);

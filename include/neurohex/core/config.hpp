@@ -186,6 +186,10 @@ YAML::Node params_to_yaml(const P& params) {
   return node;
 }
 
+/// The text of a mapping key. Throws InputError naming `where` for a key that is a list or a
+/// mapping (YAML allows `? [a, b] : 1`; configs do not).
+std::string mapping_key(const YAML::Node& key, std::string_view where);
+
 /// Parses YAML text; `source` names it in messages. Throws InputError with the line and column
 /// on a syntax error (also for nesting too deep for the parser).
 YAML::Node parse_yaml(std::string_view text, std::string_view source);

@@ -1,0 +1,3 @@
+oscillator:
+  ? [w_self]
+  : 1

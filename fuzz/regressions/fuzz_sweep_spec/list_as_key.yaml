@@ -1,0 +1,3 @@
+? scenario: gap
+gait: gap
+paramter3]

@@ -1,0 +1,3 @@
+scenario: flat
+parameters:
+  a.b: ["[", 1]
