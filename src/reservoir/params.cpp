@@ -76,7 +76,6 @@ void RlsParams::validate(std::string_view where) const {
   require_in(where, "forgetting", forgetting, 0.0, 1.0, Bounds::OpenLow);
   require_positive(where, "beta", beta);
   require_in(where, "max_covariance_ratio", max_covariance_ratio, 1.0, kHuge, Bounds::Closed);
-  require_at_least(where, "guard_interval", guard_interval, 1);
   require_in(where, "regularization", regularization, 0.0, kHuge, Bounds::Closed);
 }
 

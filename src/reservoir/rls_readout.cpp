@@ -12,6 +12,9 @@ namespace {
 /// Below this xᵀ·ρ·x a sample carries no usable direction (x ≈ 0); directional forgetting
 /// then leaves ρ as it is.
 constexpr double kMinExcitation = 1e-300;
+/// The guard decomposes ρ when its largest eigenvalue may have grown past kGuardSlack·ρ_max,
+/// i.e. every ln(2)/ln(1/λ) ≈ 69 updates at λ = 0.99 while ρ winds up, never otherwise.
+constexpr double kGuardSlack = 2.0;
 }  // namespace
 
 RlsReadout::RlsReadout(const RlsParams& params, int features, int outputs, bool shared_covariance)
@@ -29,7 +32,7 @@ RlsReadout::RlsReadout(const RlsParams& params, int features, int outputs, bool 
   w_out_ = Eigen::MatrixXd::Zero(outputs, features);
   rho_.assign(shared_covariance ? 1 : static_cast<std::size_t>(outputs),
               initial * Eigen::MatrixXd::Identity(features, features));
-  updates_.assign(rho_.size(), 0);
+  bounds_.assign(rho_.size(), initial);
   rho_x_ = Eigen::VectorXd::Zero(features);
   gain_ = Eigen::VectorXd::Zero(features);
 }
@@ -50,22 +53,25 @@ void RlsReadout::update_gain(const Eigen::Ref<const Eigen::VectorXd>& x, std::si
     const double keep = 1.0 / lambda;
     rho.triangularView<Eigen::Lower>() *= keep;
     rho.selfadjointView<Eigen::Lower>().rankUpdate(rho_x_, -keep / (lambda + r));
-    if (++updates_[i] % params_.guard_interval == 0) clip_eigenvalues(rho);
+    // Each update multiplies the largest eigenvalue by at most 1/λ (the downdate only shrinks).
+    bounds_[i] *= keep;
+    if (bounds_[i] > kGuardSlack * max_eigenvalue_) bounds_[i] = clip_eigenvalues(rho);
   }
   if (params_.regularization > 0.0) add_information(i, next_coordinate_);
   next_coordinate_ = (next_coordinate_ + 1) % rho.rows();
 }
 
-void RlsReadout::clip_eigenvalues(Eigen::MatrixXd& rho) {
-  // No eigenvalue of a positive semi-definite matrix exceeds its trace: usually nothing to do.
-  if (rho.diagonal().sum() <= max_eigenvalue_) return;
+double RlsReadout::clip_eigenvalues(Eigen::MatrixXd& rho) {
   eigen_.compute(rho, Eigen::ComputeEigenvectors);  // reads the lower triangle only
-  if (eigen_.info() != Eigen::Success || eigen_.eigenvalues().maxCoeff() <= max_eigenvalue_) {
-    return;
+  if (eigen_.info() != Eigen::Success) {
+    throw NumericalError("rls: eigen-decomposition of the covariance failed");
   }
+  const double largest = eigen_.eigenvalues().maxCoeff();
+  if (largest <= max_eigenvalue_) return largest;
   clipped_ = eigen_.eigenvalues().cwiseMin(max_eigenvalue_);
   work_.noalias() = eigen_.eigenvectors() * clipped_.asDiagonal();
   rho.noalias() = work_ * eigen_.eigenvectors().transpose();
+  return max_eigenvalue_;
 }
 
 void RlsReadout::add_information(std::size_t i, Eigen::Index c) {
@@ -117,7 +123,9 @@ void RlsReadout::set(const Eigen::MatrixXd& w_out,
   }
   w_out_ = w_out;
   rho_ = covariances;
-  updates_.assign(rho_.size(), 0);
+  // The trace bounds the largest eigenvalue of a positive semi-definite matrix.
+  bounds_.assign(rho_.size(), 0.0);
+  for (std::size_t i = 0; i < rho_.size(); ++i) bounds_[i] = rho_[i].diagonal().sum();
 }
 
 }  // namespace neurohex::reservoir

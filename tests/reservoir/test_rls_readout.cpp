@@ -71,9 +71,7 @@ TEST(RlsReadout, CovarianceStaysBoundedAndPositiveDefiniteWithoutExcitation) {
   EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(rho).info(), Eigen::Success);
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(rho);
   EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0);
-  // Bounded: at most one guard interval of 1/λ growth above the bound.
-  EXPECT_LE(eig.eigenvalues().maxCoeff(),
-            rls.max_eigenvalue() * std::pow(1.0 / 0.99, RlsParams{}.guard_interval));
+  EXPECT_LE(eig.eigenvalues().maxCoeff(), 2.0 * rls.max_eigenvalue());  // the guard's bound
   // The readout still works: it predicts unseen inputs, and it keeps learning a new readout.
   double worst = 0.0;
   for (int t = 0; t < 100; ++t) {

@@ -141,10 +141,9 @@ struct RlsParams {
   double forgetting = 0.99;                                      ///< λ_RLS (Table I)
   ForgettingMode forgetting_mode = ForgettingMode::Exponential;  ///< [choose] docs/reservoir.md
   double beta = 1e-4;  ///< ρ(0) = I/β (Table I; the [ref] code effectively used I)
-  /// Anti-wind-up of exponential forgetting: eigenvalues of ρ are kept ≤ max_covariance_ratio/β,
-  /// checked every guard_interval updates. [choose] docs/reservoir.md
+  /// Anti-wind-up of exponential forgetting: eigenvalues of ρ above ρ_max = max_covariance_ratio/β
+  /// are clipped to ρ_max (see rls_readout.hpp). [choose] docs/reservoir.md
   double max_covariance_ratio = 1e6;
-  long long guard_interval = 50;  ///< updates between two checks of the guard [choose]
   /// Regularised forgetting: the information matrix ρ⁻¹ gets regularization·β·I back at the
   /// rate it is forgotten, one coordinate per step (a rank-1 update), so it cannot decay below
   /// ≈ regularization·β·I in directions the input never excites. 0 = off. [choose]
@@ -158,7 +157,6 @@ struct RlsParams {
     v("forgetting_mode", forgetting_mode);
     v("beta", beta);
     v("max_covariance_ratio", max_covariance_ratio);
-    v("guard_interval", guard_interval);
     v("regularization", regularization);
   }
 };

@@ -17,10 +17,12 @@
 ///
 /// Numerics: ρ is stored as its lower triangle and updated by a symmetric rank-1 downdate, so it
 /// is symmetric by construction. Anti-wind-up (exponential forgetting): directions of ρ that x
-/// does not excite grow by 1/λ_RLS per step (to +inf after ≈ 7·10⁴ steps); every guard_interval
-/// updates, eigenvalues of ρ above ρ_max = max_covariance_ratio/β are clipped to ρ_max (an
-/// eigen-decomposition, skipped while trace(ρ) ≤ ρ_max). Forgetting stays fully active in the
-/// excited directions. Neither predict() nor train*() allocates.
+/// does not excite grow by 1/λ_RLS per step (to +inf after ≈ 7·10⁴ steps). The readout tracks an
+/// upper bound of ρ's largest eigenvalue (× 1/λ per update); when it passes 2·ρ_max
+/// (ρ_max = max_covariance_ratio/β), ρ is eigen-decomposed and eigenvalues above ρ_max are
+/// clipped to ρ_max. So every eigenvalue stays ≤ 2·ρ_max, forgetting stays fully active in the
+/// excited directions, and the O(N³) decomposition runs at most every ≈ 69 updates, only while
+/// ρ is winding up. Neither predict() nor train*() allocates.
 ///
 /// @code
 ///   neurohex::reservoir::RlsReadout readout(neurohex::reservoir::RlsParams{}, /*features=*/30,
@@ -76,8 +78,9 @@ class RlsReadout {
  private:
   /// Computes the gain k from x and updates ρ number i.
   void update_gain(const Eigen::Ref<const Eigen::VectorXd>& x, std::size_t i);
-  /// Clips the eigenvalues of rho to max_eigenvalue_ (no allocation: preallocated solver).
-  void clip_eigenvalues(Eigen::MatrixXd& rho);
+  /// Clips the eigenvalues of rho to max_eigenvalue_ (no allocation: preallocated solver);
+  /// returns the largest eigenvalue afterwards.
+  double clip_eigenvalues(Eigen::MatrixXd& rho);
   /// Adds regularising information on coordinate c of ρ number i (one Sherman–Morrison step).
   void add_information(std::size_t i, Eigen::Index c);
 
@@ -88,7 +91,7 @@ class RlsReadout {
   Eigen::VectorXd rho_x_;             ///< ρ·x, work vector
   Eigen::VectorXd gain_;              ///< k, work vector
   Eigen::Index next_coordinate_ = 0;  ///< coordinate of the next regularising update
-  std::vector<long long> updates_;    ///< updates of each ρ (drives the guard interval)
+  std::vector<double> bounds_;        ///< upper bound of each ρ's largest eigenvalue
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen_;  ///< preallocated for the guard
   Eigen::MatrixXd work_;                                  ///< guard work matrix
   Eigen::VectorXd clipped_;                               ///< guard work vector
