@@ -114,7 +114,13 @@ void run(const RunOptionsCli& o) {
   const std::filesystem::path dir = output_dir(o, config);
   prepare_output(dir);
   std::vector<experiment::SnapshotRequest> snaps;
-  for (const auto& s : o.snapshots) snaps.push_back(experiment::parse_snapshot(s));
+  for (const auto& s : o.snapshots) {
+    snaps.push_back(experiment::parse_snapshot(s));
+    if (snaps.back().step > config.resolved_steps()) {
+      throw InputError(fmt::format("--snapshot {}: step {} is after the last step {}", s,
+                                   snaps.back().step, config.resolved_steps()));
+    }
+  }
   std::optional<std::filesystem::path> video;
   if (!o.video.empty()) {
     render::require_ffmpeg();

@@ -105,6 +105,8 @@ TEST(CliRun, BadInputExitsWith2AndSaysWhy) {
   expect_bad_input("--scenario stairs --stairs-steps 0" + out, "--stairs-steps");
   expect_bad_input("--scenario flat --gait gallop" + out, "gallop");
   expect_bad_input("--scenario flat --steps 0" + out, "--steps");
+  expect_bad_input("--scenario flat --steps 10 --snapshot 11:x.png" + out, "--snapshot");
+  expect_bad_input("--scenario flat --steps 10 --snapshot 5:x.jpg" + out, "--snapshot");
   expect_bad_input("--scenario flat --out /proc/neurohex_cannot_write",
                    "/proc/neurohex_cannot_write");
   const fs::path cfg = scratch() / "bad.yaml";
