@@ -3,6 +3,10 @@ add_library(neurohex_control
   error_integrator.cpp
   reflexes.cpp
   backbone_gap.cpp
-  backbone_climb.cpp)
+  backbone_climb.cpp
+  forward_model.cpp
+  controller.cpp
+  weights_file.cpp)
 target_include_directories(neurohex_control PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_link_libraries(neurohex_control PUBLIC neurohex_core)
+target_link_libraries(neurohex_control PUBLIC neurohex_core neurohex_cpg neurohex_reservoir)
+target_link_libraries(neurohex_control PRIVATE nlohmann_json::nlohmann_json)

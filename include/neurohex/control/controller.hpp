@@ -1,0 +1,176 @@
+#pragma once
+/// @file controller.hpp
+/// The adaptive locomotion controller: a pure signal processor from one SensorFrame to one
+/// MotorCommand per control step (1/27 s). It composes, stage by stage:
+///
+///     SensorFrame ─► CPG (cpg/) ─► efference copy, stance flag ─► 6 forward models
+///                     ▲                                            │  ē per leg
+///                     │ offsets, BJ (next step)                    ▼
+///                  reflexes + backbone  ◄──  error integrators (A, A_prev, E)
+///
+/// The controller reads only its sensors, never the step count or the terrain. What it does
+/// for a gait comes from that gait's behaviour in ControllerParams (SPEC §5: caterpillar → gap
+/// backbone control, wave → climbing backbone control, tetrapod → reflexes only). The offsets a
+/// step computes act from the next step (one control step of latency, 37 ms).
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "neurohex/control/backbone_climb.hpp"
+#include "neurohex/control/backbone_gap.hpp"
+#include "neurohex/control/error_integrator.hpp"
+#include "neurohex/control/forward_model.hpp"
+#include "neurohex/control/reflexes.hpp"
+#include "neurohex/cpg/cpg.hpp"
+#include "neurohex/robot.hpp"
+
+namespace neurohex::control {
+
+/// Which backbone control a gait uses.
+enum class BackboneMode { None, Gap, Climb };
+std::span<const std::pair<BackboneMode, std::string_view>> enum_names(BackboneMode);
+
+/// What the adaptive mechanisms do while one gait runs.
+struct GaitBehaviour {
+  BackboneMode backbone = BackboneMode::None;
+  bool searching = true;  ///< searching reflex (stance, lost ground)
+  bool elevation = true;  ///< elevation reflex (swing, hit something)
+
+  template <class V>
+  void visit_fields(V& v) {
+    v("backbone", backbone);
+    v("searching", searching);
+    v("elevation", elevation);
+  }
+};
+
+/// Behaviour per gait preset (SPEC §2.2, §5; the gap mode switches searching and elevation
+/// off as the [ref] did).
+struct GaitBehaviours {
+  GaitBehaviour wave{BackboneMode::Climb, true, true};
+  GaitBehaviour tetrapod{BackboneMode::None, true, true};
+  GaitBehaviour caterpillar{BackboneMode::Gap, false, false};
+  GaitBehaviour tripod{BackboneMode::None, true, true};
+
+  const GaitBehaviour& at(cpg::Gait gait) const;
+
+  template <class V>
+  void visit_fields(V& v) {
+    v("wave", wave);
+    v("tetrapod", tetrapod);
+    v("caterpillar", caterpillar);
+    v("tripod", tripod);
+  }
+};
+
+/// What is switched off (SPEC §7 ablations). All on = the full system.
+struct Ablation {
+  bool adaptation = true;  ///< off = the pure CPG: every reflex and the backbone control off
+  bool reflexes = true;    ///< searching, elevation and the gap reach shifts of the legs
+  bool backbone = true;    ///< the BJ control (gap or climbing)
+
+  template <class V>
+  void visit_fields(V& v) {
+    v("adaptation", adaptation);
+    v("reflexes", reflexes);
+    v("backbone", backbone);
+  }
+};
+
+struct ControllerParams {
+  cpg::CpgParams cpg;
+  ForwardModelParams forward_model;
+  ErrorIntegratorParams integrator;
+  ReflexParams reflexes;
+  GapBackboneParams gap;
+  ClimbBackboneParams climb;
+  GaitBehaviours behaviours;
+  Ablation ablation;
+
+  /// Throws InputError naming `where` and the key.
+  void validate(const std::string& where) const;
+
+  template <class V>
+  void visit_fields(V& v) {
+    v("cpg", cpg);
+    v("forward_model", forward_model);
+    v("integrator", integrator);
+    v("reflexes", reflexes);
+    v("gap", gap);
+    v("climb", climb);
+    v("behaviours", behaviours);
+    v("ablation", ablation);
+  }
+};
+
+/// Gaits with a trained forward-model output, in output order (SPEC §3.1: M = 3).
+inline constexpr std::array<cpg::Gait, 3> kTrainedGaits = {cpg::Gait::Wave, cpg::Gait::Tetrapod,
+                                                           cpg::Gait::Caterpillar};
+/// Output index of a gait, or nothing when the gait has no trained output.
+std::optional<int> gait_output(cpg::Gait gait);
+
+/// Everything one leg did in one step (for CSV logs and tests).
+struct LegTelemetry {
+  ForwardModelStep fm;
+  bool stance = true;
+  double efference = 0.0;
+  double drive = 0.0;       ///< A
+  double drive_prev = 0.0;  ///< A_prev
+  double elevation = 0.0;   ///< E
+  LegReflex reflex;
+  double tc_max_shift_deg = 0.0;   ///< gap reach shift
+  double fti_max_shift_deg = 0.0;  ///< gap extension shift
+};
+
+struct ControllerTelemetry {
+  std::array<LegTelemetry, kLegCount> legs{};
+  double bj_command = 0.0;  ///< BJ command of this step, network units (× 45°)
+  GapPhase gap_phase = GapPhase::Idle;
+  double obstacle = 0.0;        ///< climbing N0
+  bool adaptive_event = false;  ///< a reflex or the backbone acts from the next step
+};
+
+class Controller {
+ public:
+  /// Fresh, untrained forward models (six reservoirs from leg_seed(seed, i)), learning on.
+  Controller(const ControllerParams& params, cpg::Gait gait, std::uint64_t seed);
+  /// Trained forward models (from a weights file), learning off.
+  Controller(const ControllerParams& params, cpg::Gait gait,
+             std::array<LegForwardModel, kLegCount> models);
+
+  /// One control step. Allocates nothing. Throws NumericalError if a non-finite command would
+  /// leave the controller.
+  MotorCommand step(const SensorFrame& frame);
+
+  /// Changes gait while walking (the CPG moves MI smoothly). Throws InputError when the
+  /// reservoir predictor has no trained output for it and adaptation is on.
+  void set_gait(cpg::Gait gait);
+  cpg::Gait gait() const { return gait_; }
+  void set_learning(bool on);
+
+  const ControllerParams& params() const { return params_; }
+  const ControllerTelemetry& telemetry() const { return telemetry_; }
+  const cpg::CpgOutput& cpg_output() const { return cpg_.output(); }
+  const std::array<LegForwardModel, kLegCount>& models() const { return models_; }
+  std::array<LegForwardModel, kLegCount>& models() { return models_; }
+
+ private:
+  void run_forward_models(const SensorFrame& frame, const cpg::CpgOutput& out);
+  void plan_reflexes();
+  void plan_backbone(const SensorFrame& frame);
+  const GaitBehaviour& behaviour() const { return params_.behaviours.at(gait_); }
+
+  ControllerParams params_;
+  cpg::Gait gait_;
+  int output_ = 0;
+  cpg::Cpg cpg_;
+  std::array<LegForwardModel, kLegCount> models_;
+  std::array<ErrorIntegratorState, kLegCount> drives_{};
+  GapBackboneState gap_;
+  ClimbBackboneState climb_;
+  cpg::CpgInput input_;
+  ControllerTelemetry telemetry_;
+};
+
+}  // namespace neurohex::control

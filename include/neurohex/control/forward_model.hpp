@@ -1,0 +1,109 @@
+#pragma once
+/// @file forward_model.hpp
+/// One leg's adaptive forward model (SPEC §3): a reservoir (reservoir/esn.hpp) driven by the
+/// leg's efference copy (its clamped CTr premotor signal) predicts the preprocessed foot signal
+/// d(t) of foot_signal.hpp; the mismatch e = d − ŷ, low-passed to ē, is what the reflexes use.
+///
+/// One output per trained gait (wave, tetrapod, caterpillar); the active gait selects the
+/// output (gated readout) or the outputs are summed (the paper's protocol), by the reservoir's
+/// ReadoutMode. For the ablation of SPEC §7(d) the reservoir can be replaced by a *template*
+/// predictor: the CPG's own stance flag, delayed by a fixed lag and low-passed like d.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+
+#include "neurohex/control/foot_signal.hpp"
+#include "neurohex/reservoir/esn.hpp"
+#include "neurohex/reservoir/params.hpp"
+
+namespace neurohex::control {
+
+/// Which predictor produces ŷ.
+enum class Predictor {
+  Reservoir,  ///< "reservoir": the learned echo state network (SPEC §3)
+  Template,   ///< "template": the stance flag with a fixed lag (ablation, SPEC §7 d)
+};
+std::span<const std::pair<Predictor, std::string_view>> enum_names(Predictor);
+
+/// Longest lag the template predictor's fixed-size buffer holds.
+inline constexpr int kMaxTemplateLag = 15;
+
+/// The trivial predictor of SPEC §7(d).
+struct TemplateParams {
+  /// Steps from the CPG's stance flag to the felt contact [choose: best lag on flat ground,
+  /// docs/control.md; lift-off lags the CTr rise by ≈ 2 steps in the recordings].
+  int lag_steps = 2;
+
+  void validate(const std::string& where) const;
+
+  template <class V>
+  void visit_fields(V& v) {
+    v("lag_steps", lag_steps);
+  }
+};
+
+struct ForwardModelParams {
+  reservoir::EsnParams esn;  ///< the network (SPEC §3.1–3.4)
+  FootSignalParams foot;     ///< target and error filters (SPEC §3.5)
+  Predictor predictor = Predictor::Reservoir;
+  TemplateParams template_predictor;
+
+  void validate(const std::string& where) const;
+
+  template <class V>
+  void visit_fields(V& v) {
+    v("esn", esn);
+    v("foot", foot);
+    v("predictor", predictor);
+    v("template", template_predictor);
+  }
+};
+
+/// The signals of one leg's forward model in one step.
+struct ForwardModelStep {
+  double target = -1.0;         ///< d(t), the preprocessed foot signal
+  double prediction = -1.0;     ///< ŷ(t)
+  double error = 0.0;           ///< e(t) = d − ŷ
+  double filtered_error = 0.0;  ///< ē(t)
+};
+
+class LegForwardModel {
+ public:
+  /// A fresh, untrained model with `outputs` gait outputs, its reservoir drawn from `seed`.
+  LegForwardModel(const ForwardModelParams& params, int outputs, std::uint64_t seed);
+  /// A model around a trained network (loaded from a weights file).
+  LegForwardModel(const ForwardModelParams& params, reservoir::Esn network);
+
+  /// One control step: efference copy u, the CPG's stance flag, the measured foot contact f,
+  /// and the active gait's output index. Trains the reservoir online when learning is on.
+  /// Allocates nothing.
+  ForwardModelStep step(double efference, bool stance, double foot_contact, int gait_output);
+
+  /// Learning on: the reservoir adapts (IP by its schedule, RLS). Off: frozen.
+  void set_learning(bool on) { network_.set_learning(on); }
+  bool learning() const { return network_.learning(); }
+  /// Clears the reservoir state, the filters and the template buffer; keeps the weights.
+  void reset_state();
+
+  const reservoir::Esn& network() const { return network_; }
+  reservoir::Esn& network() { return network_; }
+  const ForwardModelParams& params() const { return params_; }
+
+ private:
+  double template_prediction(bool stance);
+
+  ForwardModelParams params_;
+  reservoir::Esn network_;
+  FootSignalState foot_;
+  std::array<bool, kMaxTemplateLag + 1> stance_history_{};
+  int history_head_ = 0;
+  double template_state_ = -1.0;
+};
+
+/// The seed of leg i's reservoir from a base seed: six legs, six different reservoirs.
+std::uint64_t leg_seed(std::uint64_t base_seed, int leg);
+
+}  // namespace neurohex::control

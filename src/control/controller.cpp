@@ -1,0 +1,193 @@
+#include "neurohex/control/controller.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+#include <utility>
+
+#include "neurohex/core/error.hpp"
+
+namespace neurohex::control {
+
+namespace {
+constexpr std::array<std::pair<BackboneMode, std::string_view>, 3> kBackboneNames = {
+    {{BackboneMode::None, "none"}, {BackboneMode::Gap, "gap"}, {BackboneMode::Climb, "climb"}}};
+
+template <std::size_t... I>
+std::array<LegForwardModel, kLegCount> make_models(const ForwardModelParams& p, std::uint64_t seed,
+                                                   std::index_sequence<I...>) {
+  return {LegForwardModel(p, static_cast<int>(kTrainedGaits.size()),
+                          leg_seed(seed, static_cast<int>(I)))...};
+}
+
+double deg_per_unit(const std::array<double, 2>& range_deg, const std::array<double, 2>& net) {
+  return (range_deg[1] - range_deg[0]) / (net[1] - net[0]);
+}
+
+double rad_to_bj_units(const cpg::JointMapParams& p, double rad) {
+  return rad * 180.0 / std::numbers::pi / p.bj_range_deg;
+}
+}  // namespace
+
+std::span<const std::pair<BackboneMode, std::string_view>> enum_names(BackboneMode) {
+  return kBackboneNames;
+}
+
+const GaitBehaviour& GaitBehaviours::at(cpg::Gait gait) const {
+  switch (gait) {
+    case cpg::Gait::Wave:
+      return wave;
+    case cpg::Gait::Tetrapod:
+      return tetrapod;
+    case cpg::Gait::Caterpillar:
+      return caterpillar;
+    case cpg::Gait::Tripod:
+      break;
+  }
+  return tripod;
+}
+
+void ControllerParams::validate(const std::string& where) const {
+  cpg.validate(where + ".cpg");
+  forward_model.validate(where + ".forward_model");
+  integrator.validate(where + ".integrator");
+  reflexes.validate(where + ".reflexes");
+  gap.validate(where + ".gap");
+  climb.validate(where + ".climb");
+}
+
+std::optional<int> gait_output(cpg::Gait gait) {
+  for (std::size_t i = 0; i < kTrainedGaits.size(); ++i) {
+    if (kTrainedGaits[i] == gait) return static_cast<int>(i);
+  }
+  return std::nullopt;
+}
+
+Controller::Controller(const ControllerParams& params, cpg::Gait gait, std::uint64_t seed)
+    : Controller(params, gait,
+                 make_models(params.forward_model, seed, std::make_index_sequence<kLegCount>{})) {
+  set_learning(true);
+}
+
+Controller::Controller(const ControllerParams& params, cpg::Gait gait,
+                       std::array<LegForwardModel, kLegCount> models)
+    : params_(params),
+      gait_(gait),
+      cpg_(params.cpg, cpg::gait_mi(gait)),
+      models_(std::move(models)) {
+  params_.validate("controller");
+  set_gait(gait);
+  set_learning(false);
+}
+
+void Controller::set_gait(cpg::Gait gait) {
+  const auto out = gait_output(gait);
+  const bool needs_output = params_.forward_model.predictor == Predictor::Reservoir;
+  if (!out && needs_output && params_.ablation.adaptation) {
+    throw InputError(
+        fmt::format("gait '{}' has no trained forward-model output (trained gaits: wave, tetrapod, "
+                    "caterpillar); use --no-adaptation or --forward-model template",
+                    cpg::gait_name(gait)));
+  }
+  gait_ = gait;
+  output_ = out.value_or(0);
+  input_.mi = cpg::gait_mi(gait);
+}
+
+void Controller::set_learning(bool on) {
+  for (auto& m : models_) m.set_learning(on);
+}
+
+void Controller::run_forward_models(const SensorFrame& frame, const cpg::CpgOutput& out) {
+  for (std::size_t i = 0; i < kLegCount; ++i) {
+    auto& leg = telemetry_.legs[i];
+    leg.stance = out.stance[i];
+    leg.efference = out.efference_copy[i];
+    leg.fm = models_[i].step(leg.efference, leg.stance, frame.foot_contact[i], output_);
+    step_error_integrator(params_.integrator, drives_[i], leg.stance, leg.fm.filtered_error,
+                          out.mi);
+    leg.drive = drives_[i].drive;
+    leg.drive_prev = drives_[i].drive_prev;
+    leg.elevation = drives_[i].elevation;
+  }
+}
+
+void Controller::plan_reflexes() {
+  const auto& b = behaviour();
+  ReflexParams rp = params_.reflexes;
+  rp.searching = rp.searching && b.searching;
+  rp.elevation = rp.elevation && b.elevation;
+  const bool active = params_.ablation.adaptation && params_.ablation.reflexes;
+  for (const Leg leg : kAllLegs) {
+    const auto i = static_cast<std::size_t>(leg_index(leg));
+    auto& offsets = input_.offsets[i];
+    offsets = cpg::LegOffsets{};
+    auto& t = telemetry_.legs[i];
+    t.reflex = active ? leg_reflex(rp, leg, drives_[i]) : LegReflex{};
+    offsets.shift(LegJoint::CTr, t.reflex.ctr_offset_deg);
+    offsets.shift(LegJoint::FTi, t.reflex.fti_offset_deg);
+    offsets.elevate = offsets.hold_tc = t.reflex.elevate;
+    telemetry_.adaptive_event |= t.reflex.searching || t.reflex.elevate;
+  }
+}
+
+void Controller::plan_backbone(const SensorFrame& frame) {
+  const auto& b = behaviour();
+  const bool adapt = params_.ablation.adaptation;
+  const auto& jp = params_.cpg.joints;
+  input_.bj_command.reset();
+  telemetry_.gap_phase = GapPhase::Idle;
+  telemetry_.obstacle = 0.0;
+  if (adapt && b.backbone == BackboneMode::Gap) {
+    const auto gap = step_gap_backbone(params_.gap, gap_, drives_);
+    telemetry_.gap_phase = gap.phase;
+    if (params_.ablation.backbone) input_.bj_command = gap.bj_command;
+    if (params_.ablation.reflexes) {
+      for (const Leg leg : kAllLegs) {
+        const auto i = static_cast<std::size_t>(leg_index(leg));
+        const auto& r = jp.ranges.at(leg_position(leg));
+        const double tc = gap.tc_max_shift[i] * deg_per_unit(r.tc_deg, jp.tc_network);
+        input_.offsets[i].max_shift_deg[0] += tc;
+        input_.offsets[i].max_shift_deg[2] += gap.fti_max_shift_deg[i];
+        telemetry_.legs[i].tc_max_shift_deg = tc;
+        telemetry_.legs[i].fti_max_shift_deg = gap.fti_max_shift_deg[i];
+      }
+    }
+    telemetry_.adaptive_event |= gap.phase != GapPhase::Idle;
+  } else if (adapt && b.backbone == BackboneMode::Climb && params_.ablation.backbone) {
+    ClimbBackboneInput in;
+    in.range = frame.range;
+    in.front_foot_target = 0.5 * (telemetry_.legs[leg_index(Leg::R1)].fm.target +
+                                  telemetry_.legs[leg_index(Leg::L1)].fm.target);
+    in.bj_angle = rad_to_bj_units(jp, frame.joint_angle_rad[kBackboneJoint]);
+    const auto climb = step_climb_backbone(params_.climb, climb_, in);
+    input_.bj_command = climb.bj_command;
+    telemetry_.obstacle = climb.obstacle;
+    for (const Leg leg : {Leg::R2, Leg::L2}) {
+      const auto i = static_cast<std::size_t>(leg_index(leg));
+      const auto& r = jp.ranges.at(1);
+      input_.offsets[i].shift(LegJoint::CTr,
+                              -climb.middle_push * deg_per_unit(r.ctr_deg, jp.ctr_network));
+      input_.offsets[i].shift(LegJoint::FTi,
+                              climb.middle_push * deg_per_unit(r.fti_deg, jp.fti_network));
+    }
+    telemetry_.adaptive_event |= std::abs(climb.bj_command - jp.bj_normal) > 1e-9;
+  }
+  telemetry_.bj_command = input_.bj_command.value_or(jp.bj_normal);
+}
+
+MotorCommand Controller::step(const SensorFrame& frame) {
+  input_.yaw_rad = std::isfinite(frame.yaw_rad) ? frame.yaw_rad : 0.0;
+  const cpg::CpgOutput& out = cpg_.step(input_);
+  run_forward_models(frame, out);
+  telemetry_.adaptive_event = false;
+  plan_reflexes();
+  plan_backbone(frame);
+  for (const double q : out.command.target_rad) {
+    if (!std::isfinite(q)) throw NumericalError("controller: non-finite joint target");
+  }
+  return out.command;
+}
+
+}  // namespace neurohex::control
