@@ -42,6 +42,12 @@ foreach(layer core reservoir cpg sim render control experiment sweep)
 endforeach()
 add_subdirectory(apps/neurohex)
 
+# Python module (pybind11, Debian's /usr/bin/python3): python/CMakeLists.txt
+option(NEUROHEX_PYTHON "Build the neurohex Python module" ON)
+if(NEUROHEX_PYTHON AND EXISTS "${CMAKE_SOURCE_DIR}/python/CMakeLists.txt")
+  add_subdirectory(python)
+endif()
+
 if(NEUROHEX_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
