@@ -75,7 +75,15 @@ void Esn::step(std::span<const double> u) {
   if (learning_) ++learning_steps_;
 }
 
+void Esn::check_output(int active) const {
+  if (active < 0 || active >= outputs()) {
+    throw InputError(
+        fmt::format("esn: output {} does not exist; valid: 0..{}", active, outputs() - 1));
+  }
+}
+
 double Esn::predict(int active) const {
+  check_output(active);
   if (params_.readout.mode == ReadoutMode::Gated) return output(active);
   double sum = 0.0;
   for (int j = 0; j < outputs(); ++j) sum += output(j);
@@ -88,6 +96,7 @@ bool Esn::readout_waits() const {
 }
 
 void Esn::train(int active, double target) {
+  check_output(active);
   if (!learning_ || readout_waits()) return;
   if (params_.readout.mode == ReadoutMode::Gated) {
     readout_.train_one(reservoir_.state(), active, target);

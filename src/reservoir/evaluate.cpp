@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -62,6 +63,14 @@ SplitResult evaluate_split(const EsnParams& params, std::uint64_t seed,
                     input.size(), target.size()));
   }
   const std::size_t n_train = train_length(input.size(), train_fraction);
+  const auto held_out = target.subspan(n_train);
+  if (std::all_of(held_out.begin(), held_out.end(),
+                  [&](double v) { return v == held_out.front(); })) {
+    throw InputError(
+        fmt::format("fm eval: the target is constant on the held-out part (from "
+                    "line {}), so the NRMSE (RMSE / std) is undefined",
+                    n_train + 1));
+  }
   Esn esn(params, 1, 1, seed);
   SplitResult result;
   result.train_steps = n_train;

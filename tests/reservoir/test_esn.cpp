@@ -116,6 +116,9 @@ TEST(Esn, RejectsWrongInputCountAndBadParams) {
   Esn esn(EsnParams{}, 2, 1, 1);
   const double u = 0.0;
   EXPECT_THROW(esn.step(std::span<const double>(&u, 1)), InputError);
+  Esn two(EsnParams{}, 1, 2, 1);
+  EXPECT_THROW(two.predict(2), InputError);
+  EXPECT_THROW(two.train(-1, 0.0), InputError);
   EsnParams bad;
   bad.rls.forgetting = 0.0;
   EXPECT_THROW(Esn(bad, 1, 1, 1), InputError);

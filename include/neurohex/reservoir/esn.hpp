@@ -45,7 +45,8 @@ class Esn {
 
   /// Output j of the readout for the current state.
   double output(int j) const { return readout_.predict(j, reservoir_.state()); }
-  /// The prediction for the active output (gait) g, by the readout mode.
+  /// The prediction for the active output (gait) g, by the readout mode. Throws InputError
+  /// for a g outside 0..outputs()−1 (as does train()).
   double predict(int active) const;
   /// One RLS step toward target for the active output g, by the readout mode. Does nothing
   /// while learning is off.
@@ -75,6 +76,8 @@ class Esn {
  private:
   void init_work();
   bool ip_active() const;
+  /// Throws InputError unless 0 ≤ active < outputs().
+  void check_output(int active) const;
   /// True while the warmup_first schedule keeps the readout untrained.
   bool readout_waits() const;
   std::span<const double> filter_input(std::span<const double> u);

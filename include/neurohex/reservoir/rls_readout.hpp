@@ -4,10 +4,11 @@
 /// a forgetting factor (SPEC §3.3). Two ways to hold the inverse correlation matrix ρ:
 /// - shared (the paper protocol: every output is trained every step, so one ρ serves all);
 /// - one per output (the gait-gated readout: only the active output is trained, and its own ρ
-///   with it; a frozen output keeps its ρ, so it resumes exactly where it stopped). A single
-///   shared ρ does not work for gating: while output g is frozen, the shared ρ keeps absorbing
-///   the other gaits' data, and when g resumes it learns as if it had been trained toward its
-///   own frozen prediction all that time (measured: RMSE 0.2 instead of 0.0003 on a toy task).
+///   with it; a frozen output keeps its ρ, so it resumes exactly where it stopped, whatever the
+///   other gaits did meanwhile). With a shared ρ, a frozen output would resume with a ρ shaped
+///   by the other gaits' data (harmless only while forgetting stays active: under an earlier
+///   trace-cap guard that stopped forgetting, the resumed output reached RMSE 0.2 instead of
+///   0.0003 on a toy task; see docs/derivations.md).
 /// Per step, with the ρ of the output(s) being trained:
 ///
 ///     e_j = d_j − W_out,j·x                    (a-priori error of output j)
