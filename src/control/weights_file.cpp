@@ -29,7 +29,7 @@ json parse_document(std::string_view text, std::string_view source) {
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number like 1e999
     fail(source, fmt::format("not valid JSON (truncated or corrupt?): {}", e.what()));
   }
   if (!doc.is_object()) fail(source, "must be a JSON object");
@@ -110,8 +110,12 @@ void save_weights(const std::filesystem::path& path,
 
 LegNetworks weights_from_json(std::string_view text, std::string_view source) {
   const json doc = parse_document(text, source);
-  check_header(doc, source);
-  return load_all(doc["legs"], source, std::make_index_sequence<kLegCount>{});
+  try {
+    check_header(doc, source);
+    return load_all(doc["legs"], source, std::make_index_sequence<kLegCount>{});
+  } catch (const json::exception& e) {  // e.g. a "format" that is not text
+    fail(source, fmt::format("malformed weights file: {}", e.what()));
+  }
 }
 
 LegNetworks load_weights(const std::filesystem::path& path) {
