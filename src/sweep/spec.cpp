@@ -132,15 +132,28 @@ std::uint64_t fnv1a(const std::string& text) {
   return h;
 }
 
+/// Appends one field as "<length>:<text>", so no two different field lists give the same key
+/// (plain separators would: values may contain any character).
+void append_field(std::string& key, std::string_view field) {
+  key += std::to_string(field.size());
+  key += ':';
+  key += field;
+}
+
 std::string point_id(const SweepSpec& spec, const std::vector<std::string>& values,
                      std::uint64_t seed) {
-  std::string key = spec.scenario + "|" + spec.gait + "|" + std::to_string(spec.steps) + "|" +
-                    spec.config.string();
-  for (const auto& a : spec.args) key += "|" + a;
+  std::string key;
+  append_field(key, spec.scenario);
+  append_field(key, spec.gait);
+  append_field(key, std::to_string(spec.steps));
+  append_field(key, spec.config.string());
+  append_field(key, std::to_string(spec.args.size()));
+  for (const auto& a : spec.args) append_field(key, a);
   for (std::size_t i = 0; i < values.size(); ++i) {
-    key += "|" + spec.parameters[i].key + "=" + values[i];
+    append_field(key, spec.parameters[i].key);
+    append_field(key, values[i]);
   }
-  key += "|seed=" + std::to_string(seed);
+  append_field(key, std::to_string(seed));
   return fmt::format("p{:016x}", fnv1a(key));
 }
 

@@ -44,7 +44,7 @@ struct SweepSpec {
 /// One point of the grid.
 struct RunPoint {
   std::size_t index = 0;  ///< position in the grid
-  std::string id;         ///< stable name from the values and the seed, e.g. "r0007-3f2a9c1e"
+  std::string id;  ///< stable hash of the spec, the values and the seed, e.g. "p3f2a9c1e0b7d4a12"
   std::vector<std::string> values;  ///< one per parameter, in spec order
   std::uint64_t seed = 0;
 };
