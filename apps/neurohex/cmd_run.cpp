@@ -1,6 +1,9 @@
-/// `neurohex run`: one scenario of SPEC §6 in the MuJoCo world with the pure CPG (issue 4).
+/// `neurohex run`: one scenario of SPEC §6 in the MuJoCo world, with the adaptive controller
+/// (trained forward models from --weights) or an ablation of it.
 ///   neurohex run --scenario NAME [--gait NAME] [--steps N] [--seed S] [--config FILE]
-///                [--no-adaptation] [--out DIR] [--video FILE.mp4] [--snapshot STEP:FILE.png]…
+///                [--weights FILE] [--no-adaptation] [--ablate reflexes|backbone]…
+///                [--forward-model reservoir|template]
+///                [--out DIR] [--video FILE.mp4] [--snapshot STEP:FILE.png]…
 ///                [--json] [--gap-width M] [--obstacle-height M] [--stairs-steps N]
 ///                [--stairs-rise M] [--stairs-tread M] [--relief M]
 /// Writes DIR/config.yaml (resolved), DIR/series.csv, DIR/summary.json. Exit 0 = ran (and
@@ -32,6 +35,9 @@ struct RunOptionsCli {
   std::optional<long long> seed;
   std::string config;
   bool no_adaptation = false;
+  std::string weights;
+  std::vector<std::string> ablate;
+  std::string forward_model;
   std::string out;
   std::string video;
   std::vector<std::string> snapshots;
@@ -57,7 +63,28 @@ experiment::RunConfig build_config(const RunOptionsCli& o) {
   if (!o.gait.empty()) c.gait = o.gait;
   if (o.steps) c.steps = *o.steps;
   if (o.seed) c.seed = *o.seed;
-  if (o.no_adaptation) c.adaptation = false;
+  if (o.no_adaptation) c.agent.ablation.adaptation = false;
+  if (!o.weights.empty()) c.weights = o.weights;
+  for (const auto& a : o.ablate) {
+    if (a == "reflexes") {
+      c.agent.ablation.reflexes = false;
+    } else if (a == "backbone") {
+      c.agent.ablation.backbone = false;
+    } else {
+      throw InputError(fmt::format(
+          "--ablate {}: unknown ablation; valid: reflexes, backbone (and --no-adaptation for the "
+          "pure CPG, --forward-model template for the trivial predictor)",
+          a));
+    }
+  }
+  if (o.forward_model == "template") {
+    c.agent.forward_model.predictor = control::Predictor::Template;
+  } else if (o.forward_model == "reservoir") {
+    c.agent.forward_model.predictor = control::Predictor::Reservoir;
+  } else if (!o.forward_model.empty()) {
+    throw InputError(
+        fmt::format("--forward-model {}: valid: reservoir, template", o.forward_model));
+  }
   sim::TerrainParams& t = c.world.terrain;
   if (o.gap_width) t.gap_width_m = *o.gap_width;
   if (o.obstacle_height) t.obstacle_height_m = *o.obstacle_height;
@@ -146,8 +173,8 @@ void run(const RunOptionsCli& o) {
 
 Registration reg{[](CLI::App& app) {
   auto o = std::make_shared<RunOptionsCli>();
-  auto* sub = app.add_subcommand(
-      "run", "Run one scenario (flat, gap, obstacle, stairs, uneven) with the CPG in MuJoCo");
+  auto* sub =
+      app.add_subcommand("run", "Run one scenario (flat, gap, obstacle, stairs, uneven) in MuJoCo");
   sub->add_option("--scenario", o->scenario,
                   "flat | gap | obstacle | stairs | uneven (default: flat, or the config's)");
   sub->add_option("--gait", o->gait,
@@ -157,8 +184,12 @@ Registration reg{[](CLI::App& app) {
   sub->add_option("--seed", o->seed, "run seed: start pose, sensor noise, height field")
       ->check(CLI::Range(0LL, 9'000'000'000'000'000'000LL));
   sub->add_option("--config", o->config, "YAML config (see configs/run.yaml)");
+  sub->add_option("--weights", o->weights, "trained forward models (from 'neurohex train')");
   sub->add_flag("--no-adaptation", o->no_adaptation,
-                "pure CPG (forward models and reflexes off; currently always the case)");
+                "pure CPG: every reflex and the backbone control off (SPEC §7 a)");
+  sub->add_option("--ablate", o->ablate, "switch off: reflexes | backbone (repeatable)");
+  sub->add_option("--forward-model", o->forward_model,
+                  "reservoir (default) | template (the CPG's stance flag with a fixed lag)");
   sub->add_option("--out", o->out, "output folder (default: runs/<scenario>-<gait>-seed<seed>)");
   sub->add_option("--video", o->video, "render an MP4 video (needs ffmpeg)");
   sub->add_option("--snapshot", o->snapshots, "save the frame of STEP as PNG: STEP:FILE.png")

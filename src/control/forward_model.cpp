@@ -5,12 +5,21 @@
 namespace neurohex::control {
 
 namespace {
+/// λ of Eq. 1 for the robot's forward models [retuned from 0.9, see robot_esn_params()].
+constexpr double kRobotReservoirLeak = 0.3;
+
 constexpr std::array<std::pair<Predictor, std::string_view>, 2> kPredictorNames = {
     {{Predictor::Reservoir, "reservoir"}, {Predictor::Template, "template"}}};
 }  // namespace
 
 std::span<const std::pair<Predictor, std::string_view>> enum_names(Predictor) {
   return kPredictorNames;
+}
+
+reservoir::EsnParams robot_esn_params() {
+  reservoir::EsnParams p;
+  p.reservoir.leak = kRobotReservoirLeak;
+  return p;
 }
 
 void TemplateParams::validate(const std::string& where) const {

@@ -6,7 +6,10 @@ add_library(neurohex_experiment
   series_log.cpp
   progress.cpp
   runner.cpp
-  recorder.cpp)
+  recorder.cpp
+  adaptive_agent.cpp
+  training.cpp)
 target_include_directories(neurohex_experiment PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(neurohex_experiment
-  PUBLIC neurohex_core neurohex_sim neurohex_cpg neurohex_render nlohmann_json::nlohmann_json)
+  PUBLIC neurohex_core neurohex_sim neurohex_cpg neurohex_control neurohex_render
+         nlohmann_json::nlohmann_json)

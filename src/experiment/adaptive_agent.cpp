@@ -69,7 +69,7 @@ std::string AdaptiveAgent::csv_header() const {
   std::string h;
   for (const Leg leg : kAllLegs) {
     const auto n = leg_name(leg);
-    for (const char* col : {"pred", "foot", "error", "A", "A_prev", "E", "off_ctr_deg",
+    for (const char* col : {"input", "pred", "foot", "error", "A", "A_prev", "E", "off_ctr_deg",
                             "off_fti_deg", "elevate", "off_tc_max_deg", "off_fti_max_deg"}) {
       h += fmt::format(",{}.{}", col, n);
     }
@@ -81,11 +81,11 @@ std::string AdaptiveAgent::csv_header() const {
 void AdaptiveAgent::append_csv(std::string& row) const {
   const auto& t = controller_->telemetry();
   for (const auto& leg : t.legs) {
-    row += fmt::format(",{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.4g},{:.4g},{},{:.4g},{:.4g}",
-                       leg.fm.prediction, leg.fm.target, leg.fm.filtered_error, leg.drive,
-                       leg.drive_prev, leg.elevation, leg.reflex.ctr_offset_deg,
-                       leg.reflex.fti_offset_deg, leg.reflex.elevate ? 1 : 0, leg.tc_max_shift_deg,
-                       leg.fti_max_shift_deg);
+    row += fmt::format(
+        ",{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.4g},{:.4g},{},{:.4g},{:.4g}",
+        leg.efference, leg.fm.prediction, leg.fm.target, leg.fm.filtered_error, leg.drive,
+        leg.drive_prev, leg.elevation, leg.reflex.ctr_offset_deg, leg.reflex.fti_offset_deg,
+        leg.reflex.elevate ? 1 : 0, leg.tc_max_shift_deg, leg.fti_max_shift_deg);
   }
   row += fmt::format(",{:.4g}", t.bj_command * controller_->params().cpg.joints.bj_range_deg);
 }

@@ -1,6 +1,7 @@
 #include "neurohex/experiment/run_config.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "neurohex/core/config.hpp"
@@ -47,7 +48,22 @@ void RunConfig::validate(std::string_view where) const {
   sim::WorldParams wp = world;
   wp.terrain.kind = scenario;
   wp.validate(w + ".world");
-  agent.cpg.validate(w + ".agent.cpg");
+  agent.validate(w + ".agent");
+  if (needs_weights() && weights.empty()) {
+    throw InputError(
+        "an adaptive run needs trained forward models: make them with 'neurohex train --out "
+        "weights.json' and pass '--weights weights.json' (or run the pure CPG with "
+        "--no-adaptation, or the trivial predictor with --forward-model template)");
+  }
+  if (!weights.empty() && !std::filesystem::exists(weights)) {
+    throw InputError(w + ": weights file " + weights +
+                     " not found (make it with 'neurohex train --out " + weights + "')");
+  }
+}
+
+bool RunConfig::needs_weights() const {
+  return agent.ablation.adaptation &&
+         agent.forward_model.predictor == control::Predictor::Reservoir;
 }
 
 void load_run_config(const std::string& path, RunConfig& config) {

@@ -5,8 +5,10 @@
 #include <chrono>
 #include <ctime>
 
+#include "neurohex/control/weights_file.hpp"
 #include "neurohex/core/atomic_file.hpp"
 #include "neurohex/core/error.hpp"
+#include "neurohex/experiment/adaptive_agent.hpp"
 #include "neurohex/experiment/progress.hpp"
 #include "neurohex/experiment/series_log.hpp"
 #include "neurohex/sim/success.hpp"
@@ -62,8 +64,9 @@ Json summary_json(const RunConfig& c, const RunResult& r) {
   j["scenario"] = std::string(sim::terrain_name(c.scenario));
   j["gait"] = std::string(cpg::gait_name(c.resolved_gait()));
   j["seed"] = c.seed;
-  j["adaptation"] = false;  // forward models not available yet: every run is the pure CPG
-  j["adaptation_requested"] = c.adaptation;
+  j["adaptation"] = c.agent.ablation.adaptation;
+  j["ablation"] = ablation_name(c.agent);
+  j["weights"] = c.weights.empty() ? Json(nullptr) : Json(c.weights);
   j["status"] = r.status;
   j["error"] = r.error.empty() ? Json(nullptr) : Json(r.error);
   j["steps"] = r.steps_done;
@@ -106,10 +109,25 @@ Json summary_json(const RunConfig& c, const RunResult& r) {
 }  // namespace
 
 std::unique_ptr<Agent> make_agent(const RunConfig& config) {
-  CpgAgentParams p;
-  p.gait = config.resolved_gait();
-  p.cpg = config.agent.cpg;
-  return std::make_unique<CpgAgent>(p);
+  const cpg::Gait gait = config.resolved_gait();
+  if (!config.agent.ablation.adaptation && config.weights.empty()) {
+    CpgAgentParams p;  // the pure CPG; with weights the forward models also run (fm_nrmse)
+    p.gait = gait;
+    p.cpg = config.agent.cpg;
+    return std::make_unique<CpgAgent>(p);
+  }
+  std::unique_ptr<control::Controller> controller;
+  if (config.weights.empty()) {
+    controller = std::make_unique<control::Controller>(config.agent, gait,
+                                                       static_cast<std::uint64_t>(config.seed));
+    controller->set_learning(false);
+  } else {
+    controller = std::make_unique<control::Controller>(
+        config.agent, gait,
+        control::forward_models(config.agent.forward_model, control::load_weights(config.weights)));
+  }
+  return std::make_unique<AdaptiveAgent>(std::move(controller),
+                                         config.agent.integrator.warmup_steps);
 }
 
 RunResult run_scenario(const RunConfig& config, const RunOptions& options) {
@@ -131,7 +149,7 @@ RunResult run_scenario(const RunConfig& config, Agent& agent, const RunOptions& 
   r.mass_kg = world.mass_kg();
   sim::SuccessJudge judge(config.scenario, world.layout());
   ContactAgreementMeter agreement(config.contact_threshold, steps);
-  SeriesLog log(options.record_series ? steps : 0);
+  SeriesLog log(options.record_series ? steps : 0, agent.csv_header());
   ProgressBar bar(fmt::format("{} {}", sim::terrain_name(config.scenario),
                               cpg::gait_name(config.resolved_gait())),
                   steps, options.progress && stderr_is_terminal());
@@ -154,11 +172,13 @@ RunResult run_scenario(const RunConfig& config, Agent& agent, const RunOptions& 
       meter.observe(world);
       judge.observe(pose, frame.time_s);
       if (report.has_stance) agreement.add(report.stance, frame.foot_contact);
-      if (options.record_series) log.add(t, command, frame, report.stance, pose);
+      if (options.record_series) log.add(t, command, frame, report.stance, pose, &agent);
       if (options.observer) options.observer->on_step(world, t);
       r.steps_done = t;
       r.metrics = meter.metrics();
       bar.update(t);
+      if (options.stop_on_success && judge.success().value_or(false)) break;
+      if (options.stop_on_flip && judge.flipped()) break;
     }
   } catch (const sim::SimulationError& e) {
     r.status = "unstable";
@@ -176,6 +196,7 @@ RunResult run_scenario(const RunConfig& config, Agent& agent, const RunOptions& 
   r.agreement = agreement.result(options.agreement_max_lag, options.agreement_skip_steps);
   r.series_csv = log.text();
   r.summary = summary_json(config, r);
+  agent.add_summary(r.summary);
   return r;
 }
 

@@ -35,10 +35,12 @@ fs::path scratch() {
   return d;
 }
 
+/// Runs `neurohex run` with the pure CPG (these tests are about the runner, not the forward
+/// models; tests/experiment/test_cli_adaptive.cpp covers --weights and the ablations).
 CliResult run_cli(const std::string& args, const std::string& env = "") {
   const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-  const std::string cmd = env + " " + NEUROHEX_CLI + std::string(" run ") + args + " >" +
-                          out.string() + " 2>" + err.string();
+  const std::string cmd = env + " " + NEUROHEX_CLI + std::string(" run --no-adaptation ") + args +
+                          " >" + out.string() + " 2>" + err.string();
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -20,6 +20,7 @@ RunConfig short_config(sim::TerrainKind kind, long long steps = 60) {
   c.scenario = kind;
   c.steps = steps;
   c.seed = 3;
+  c.agent.ablation.adaptation = false;  // the pure CPG
   return c;
 }
 
@@ -96,6 +97,7 @@ TEST(Runner, WritesConfigSeriesAndSummaryThatReproduceTheRun) {
   EXPECT_NE(csv.find("contact.L3"), std::string::npos);
   RunConfig again;
   load_run_config((dir / "config.yaml").string(), again);
+  EXPECT_FALSE(again.agent.ablation.adaptation);
   EXPECT_EQ(again.world.terrain.obstacle_height_m, 0.1);
   const RunResult r2 = run_scenario(again);
   EXPECT_EQ(r2.metrics.rear_com_final_m, r.metrics.rear_com_final_m);
@@ -135,6 +137,13 @@ TEST(Runner, BadConfigIsRefusedBeforeRunning) {
   c = {};
   c.gait = "gallop";
   EXPECT_THROW(c.validate("run"), InputError);
+  c = {};  // adaptive without weights: says which command makes them
+  try {
+    c.validate("run");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("neurohex train"), std::string::npos);
+  }
 }
 
 sim::BodyPose pose_at(double x, double z, double up_z = 1.0) {

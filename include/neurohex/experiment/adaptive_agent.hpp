@@ -37,12 +37,13 @@ class AdaptiveAgent final : public Agent {
   AgentReport report() const override { return report_; }
   std::string name() const override;
 
-  /// Extra CSV columns (after the runner's own): per leg prediction, actual foot signal,
+  /// Extra CSV columns (after the runner's own): per leg the input (efference copy),
+  /// prediction, actual foot signal,
   /// error, A, A_prev, E and the applied offsets; then the BJ command.
-  std::string csv_header() const;
-  void append_csv(std::string& row) const;
+  std::string csv_header() const override;
+  void append_csv(std::string& row) const override;
   /// fm_nrmse, searching_events, elevation_events, bj_max_deg, bj_min_deg, ablation.
-  void add_summary(nlohmann::json& summary) const;
+  void add_summary(nlohmann::json& summary) const override;
 
   const control::Controller& controller() const { return *controller_; }
   control::Controller& controller() { return *controller_; }

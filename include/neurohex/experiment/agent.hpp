@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "neurohex/robot.hpp"
 
 namespace neurohex::experiment {
@@ -29,6 +31,11 @@ class Agent {
   virtual AgentReport report() const = 0;
   /// Short name for logs ("cpg").
   virtual std::string name() const = 0;
+  /// Extra CSV columns of this agent (each prefixed by a comma), and one row of them.
+  virtual std::string csv_header() const { return {}; }
+  virtual void append_csv(std::string& /*row*/) const {}
+  /// Adds the agent's own metrics to the run summary.
+  virtual void add_summary(nlohmann::json& /*summary*/) const {}
 };
 
 }  // namespace neurohex::experiment

@@ -9,16 +9,19 @@
 ///   gait: caterpillar        # wave | tetrapod | caterpillar | tripod (default: scenario's)
 ///   steps: 0                 # control steps; 0 = the scenario's time limit
 ///   seed: 1
-///   adaptation: false        # forward models + reflexes (not available yet: pure CPG)
+///   weights: weights.json    # trained forward models (neurohex train); needed when adaptive
 ///   contact_threshold: 0.25  # foot signal ≥ this counts as ground contact (agreement metric)
 ///   world: { robot: {...}, terrain: {...}, sensors: {...}, start: {...}, ... }
-///   agent: { cpg: {...} }
+///   agent: { cpg: {...}, forward_model: {...}, integrator: {...}, reflexes: {...},
+///            gap: {...}, climb: {...}, behaviours: {...},
+///            ablation: {adaptation: true, reflexes: true, backbone: true} }
 /// @endcode
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
 
+#include "neurohex/control/controller.hpp"
 #include "neurohex/cpg/gait.hpp"
 #include "neurohex/experiment/cpg_agent.hpp"
 #include "neurohex/sim/world.hpp"
@@ -29,14 +32,9 @@ namespace neurohex::experiment {
 /// wave, uneven tetrapod.
 cpg::Gait default_gait(sim::TerrainKind scenario);
 
-/// The agent-side params that live under `agent:` (the gait is a top-level key).
-struct AgentConfig {
-  cpg::CpgParams cpg;
-  template <class V>
-  void visit_fields(V& v) {
-    v("cpg", cpg);
-  }
-};
+/// The agent-side params (`agent:`) are the adaptive controller's (control/controller.hpp);
+/// `agent.ablation.adaptation: false` runs the pure CPG (SPEC §7 a).
+using AgentConfig = control::ControllerParams;
 
 /// One run.
 struct RunConfig {
@@ -44,13 +42,15 @@ struct RunConfig {
   std::string gait;                 ///< "" = default_gait(scenario)
   long long steps = 0;              ///< 0 = the scenario's time limit / control step
   long long seed = 1;               ///< ≥ 0
-  bool adaptation = false;          ///< requested; runs are pure CPG until the forward models exist
+  std::string weights;              ///< trained forward models; "" = none
   double contact_threshold = 0.25;  ///< [choose] see contact_agreement.hpp
   sim::WorldParams world;           ///< world.terrain.kind is overwritten by `scenario`
   AgentConfig agent;
 
   /// The gait actually used.
   cpg::Gait resolved_gait() const;
+  /// True when the reservoir forward models act (adaptation on, reservoir predictor).
+  bool needs_weights() const;
   /// The number of steps actually run.
   long long resolved_steps() const;
   /// Validates everything (InputError naming the key); call before the simulation starts.
@@ -62,7 +62,7 @@ struct RunConfig {
     v("gait", gait);
     v("steps", steps);
     v("seed", seed);
-    v("adaptation", adaptation);
+    v("weights", weights);
     v("contact_threshold", contact_threshold);
     v("world", world);
     v("agent", agent);

@@ -47,6 +47,8 @@ struct RunOptions {
   StepObserver* observer = nullptr;  ///< optional
   int agreement_max_lag = 3;         ///< issue 4: best fixed lag ≤ 3 steps
   long agreement_skip_steps = 0;     ///< warm-up steps left out of the agreement
+  bool stop_on_success = false;      ///< end the run when the success criterion is met
+  bool stop_on_flip = false;         ///< end the run when the robot flips (it cannot succeed)
 };
 
 /// What a run produced.
@@ -72,9 +74,11 @@ struct RunResult {
 /// Runs the scenario with `agent` (reset with the config's seed). Throws InputError for a bad
 /// config; instabilities are reported in the result, not thrown.
 RunResult run_scenario(const RunConfig& config, Agent& agent, const RunOptions& options = {});
-/// Same with the agent the config asks for (the pure CPG for now).
+/// Same with the agent the config asks for (make_agent).
 RunResult run_scenario(const RunConfig& config, const RunOptions& options = {});
-/// The agent of a config (the pure CPG of the resolved gait).
+/// The agent of a config: the pure CPG (adaptation off, no weights), or the adaptive controller
+/// with the forward models of `weights` (learning off) and the config's ablation. Throws
+/// InputError for a missing or bad weights file or a gait without a trained output.
 std::unique_ptr<Agent> make_agent(const RunConfig& config);
 
 /// Writes config.yaml, series.csv and summary.json (each atomically) into `dir` (created).

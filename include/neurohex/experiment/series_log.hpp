@@ -8,6 +8,7 @@
 #include <array>
 #include <string>
 
+#include "neurohex/experiment/agent.hpp"
 #include "neurohex/robot.hpp"
 #include "neurohex/sim/world.hpp"
 
@@ -16,10 +17,12 @@ namespace neurohex::experiment {
 /// Builds the CSV text in memory (written atomically at the end of the run).
 class SeriesLog {
  public:
-  explicit SeriesLog(long reserve_steps = 0);
+  /// `extra_header`: the agent's own columns (Agent::csv_header), appended to every row.
+  explicit SeriesLog(long reserve_steps = 0, const std::string& extra_header = {});
   /// One row: the command sent at this step and the frame/pose that followed it.
   void add(long step, const MotorCommand& command, const SensorFrame& frame,
-           const std::array<bool, kLegCount>& stance, const sim::BodyPose& pose);
+           const std::array<bool, kLegCount>& stance, const sim::BodyPose& pose,
+           const Agent* agent = nullptr);
   const std::string& text() const { return text_; }
   long rows() const { return rows_; }
 

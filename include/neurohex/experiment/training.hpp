@@ -32,7 +32,9 @@ struct TrainConfig {
   TrainProtocol protocol = TrainProtocol::Gated;
   long steps_per_gait = 2500;   ///< SPEC §3.4
   long eval_steps = 500;        ///< issue 5
-  long transition_steps = 150;  ///< after a gait change, walk without learning or scoring
+  /// After a gait change, walk this long without learning or scoring: the foot-load pattern
+  /// settles only ~300–500 steps after a change (measured; the heading keeper re-steers).
+  long transition_steps = 500;
   long weight_log_every = 10;   ///< Fig. 4 sampling of R1's readout weights (steps)
   long long seed = 1;
   sim::WorldParams world;  ///< flat ground
