@@ -1,0 +1,73 @@
+# The neurohex Python module (docs/python.md): a package `neurohex` made of python/neurohex/*.py
+# and the pybind11 extension `neurohex._core`, built against Debian's /usr/bin/python3.
+#
+# Build tree: <build>/python/neurohex/ holds the package, so `PYTHONPATH=<build>/python` imports
+# it. `cmake --install` copies it to Debian's dist-packages of that Python (below the prefix).
+
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.10 CONFIG REQUIRED)
+
+# The layers are static libraries linked into a shared object: they must be position
+# independent (a property of those targets; costs nothing measurable on x86-64).
+foreach(lib neurohex_core neurohex_reservoir neurohex_cpg neurohex_sim neurohex_render
+            neurohex_control)
+  set_property(TARGET ${lib} PROPERTY POSITION_INDEPENDENT_CODE ON)
+endforeach()
+
+set(NEUROHEX_PY_PACKAGE_DIR "${CMAKE_CURRENT_BINARY_DIR}/neurohex")
+
+pybind11_add_module(neurohex_python MODULE NO_EXTRAS
+  src/module.cpp
+  src/convert.cpp
+  src/bind_reservoir.cpp
+  src/bind_cpg.cpp
+  src/bind_controller.cpp
+  src/env.cpp
+  src/bind_env.cpp
+  src/bench.cpp)
+target_include_directories(neurohex_python PRIVATE src)
+target_link_libraries(neurohex_python PRIVATE
+  neurohex_core neurohex_reservoir neurohex_cpg neurohex_sim neurohex_render neurohex_control)
+set_target_properties(neurohex_python PROPERTIES
+  OUTPUT_NAME _core
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON
+  LIBRARY_OUTPUT_DIRECTORY "${NEUROHEX_PY_PACKAGE_DIR}")
+
+# The pure-Python part of the package, copied next to the extension at build time.
+set(NEUROHEX_PY_SOURCES neurohex/__init__.py)
+foreach(f ${NEUROHEX_PY_SOURCES})
+  add_custom_command(TARGET neurohex_python POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different
+            "${CMAKE_CURRENT_SOURCE_DIR}/${f}" "${CMAKE_CURRENT_BINARY_DIR}/${f}")
+endforeach()
+
+# Install: Debian's python3 reads <prefix>/lib/python3.X/dist-packages for prefix /usr/local
+# and /usr/lib/python3/dist-packages for prefix /usr.
+if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+  set(_neurohex_py_default "lib/python3/dist-packages")
+else()
+  set(_neurohex_py_default
+      "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages")
+endif()
+set(NEUROHEX_PYTHON_INSTALL_DIR "${_neurohex_py_default}"
+    CACHE STRING "Where cmake --install puts the neurohex package (relative to the prefix)")
+install(TARGETS neurohex_python LIBRARY DESTINATION "${NEUROHEX_PYTHON_INSTALL_DIR}/neurohex"
+        COMPONENT python)
+install(FILES ${NEUROHEX_PY_SOURCES} DESTINATION "${NEUROHEX_PYTHON_INSTALL_DIR}/neurohex"
+        COMPONENT python)
+
+# pytest suite (python/tests), part of ctest. The top-level enable_testing() comes after this
+# directory, so testing is enabled here too.
+if(NEUROHEX_BUILD_TESTS)
+  enable_testing()
+  add_test(NAME python_pytest
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   "${CMAKE_CURRENT_SOURCE_DIR}/tests")
+  set_tests_properties(python_pytest PROPERTIES
+    TIMEOUT 300
+    ENVIRONMENT
+      "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};NEUROHEX_CLI=$<TARGET_FILE:neurohex>;NEUROHEX_DEFAULT_DATA_DIR=${NEUROHEX_DATA_DIR};NEUROHEX_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endif()

@@ -1,0 +1,129 @@
+/// neurohex.Controller: the adaptive controller of SPEC §5 from a sensor array/dict to 19 joint
+/// targets.
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <fmt/format.h>
+
+#include <array>
+#include <memory>
+
+#include "bindings.hpp"
+#include "controller_py.hpp"
+#include "convert.hpp"
+#include "neurohex/control/weights_file.hpp"
+#include "neurohex/cpg/gait.hpp"
+
+namespace neurohex::python {
+namespace {
+
+control::ControllerParams load_controller_params(const py::handle& params,
+                                                 std::optional<bool> adaptation) {
+  control::ControllerParams p;
+  load_from_dict(params, "Controller.params", p);
+  if (adaptation) p.ablation.adaptation = *adaptation;
+  p.validate("Controller.params");
+  return p;
+}
+
+/// Per-leg telemetry of the last step as a dict of numpy arrays (legs R1 … L3).
+py::dict telemetry(const control::Controller& c) {
+  const auto& t = c.telemetry();
+  std::array<double, kLegCount> target{}, prediction{}, error{}, filtered{};
+  for (std::size_t i = 0; i < t.legs.size(); ++i) {
+    target[i] = t.legs[i].fm.target;
+    prediction[i] = t.legs[i].fm.prediction;
+    error[i] = t.legs[i].fm.error;
+    filtered[i] = t.legs[i].fm.filtered_error;
+  }
+  py::dict d;
+  d["target"] = to_array(target.data(), target.size());
+  d["prediction"] = to_array(prediction.data(), prediction.size());
+  d["error"] = to_array(error.data(), error.size());
+  d["filtered_error"] = to_array(filtered.data(), filtered.size());
+  d["bj_command"] = t.bj_command;
+  d["adaptive_event"] = t.adaptive_event;
+  return d;
+}
+
+void save_controller_weights(const PyController& c, const std::string& path) {
+  std::array<const reservoir::Esn*, kLegCount> legs{};
+  for (std::size_t i = 0; i < legs.size(); ++i) legs[i] = &c.controller().models()[i].network();
+  control::save_weights(path, legs, R"({"written_by": "neurohex python"})");
+}
+
+}  // namespace
+
+PyController::PyController(const std::string& gait, std::uint64_t seed,
+                           const std::optional<std::string>& weights, const py::handle& params,
+                           std::optional<bool> adaptation, std::optional<bool> learning) {
+  const auto p = load_controller_params(params, adaptation);
+  const auto g = cpg::parse_gait(gait);
+  if (weights) {
+    controller_.emplace(p, g,
+                        control::forward_models(p.forward_model, control::load_weights(*weights)));
+  } else {
+    controller_.emplace(p, g, seed);
+  }
+  if (learning) controller_->set_learning(*learning);
+}
+
+PyController::PyController(const control::ControllerParams& params, cpg::Gait gait,
+                           std::uint64_t seed) {
+  controller_.emplace(params, gait, seed);
+}
+
+void PyController::reset() {
+  const bool was_learning = learning();
+  auto models = controller_->models();
+  for (auto& m : models) m.reset_state();
+  const auto params = controller_->params();
+  const auto gait = controller_->gait();
+  controller_.emplace(params, gait, std::move(models));
+  controller_->set_learning(was_learning);
+}
+
+void bind_controller(py::module_& m) {
+  py::class_<PyController, std::shared_ptr<PyController>>(
+      m, "Controller", R"(The adaptive controller (SPEC §5): CPG + six reservoir forward models +
+reflexes + backbone control, one step per 1/27 s.
+
+Controller(gait="tetrapod", seed=1, weights=None, params=None, adaptation=None, learning=None)
+  weights:    a weights file (`neurohex train`); without it six fresh reservoirs are drawn
+              from `seed` and learn online.
+  params:     nested dict of control::ControllerParams keys (cpg, forward_model, reflexes, gap,
+              climb, behaviours, ablation).
+  adaptation: False = the pure CPG (params.ablation.adaptation).
+  learning:   overrides the default (on when fresh, off with weights).)")
+      .def(py::init<const std::string&, std::uint64_t, const std::optional<std::string>&,
+                    const py::handle&, std::optional<bool>, std::optional<bool>>(),
+           py::arg("gait") = "tetrapod", py::arg("seed") = 1, py::arg("weights") = py::none(),
+           py::arg("params") = py::none(), py::arg("adaptation") = py::none(),
+           py::arg("learning") = py::none())
+      .def(
+          "step",
+          [](PyController& c, const py::handle& sensors) {
+            return command_to_array(c.step(to_frame(sensors, "Controller.step: sensors")));
+          },
+          py::arg("sensors"),
+          "One control step from an observation (shape (30,), neurohex.OBSERVATION_NAMES) or a "
+          "dict of SensorFrame fields; returns the 19 joint targets (radians).")
+      .def("reset", &PyController::reset,
+           "New episode: CPG, filters, integrators restart; learned weights are kept.")
+      .def(
+          "set_gait", [](PyController& c, const std::string& g) { c.set_gait(cpg::parse_gait(g)); },
+          py::arg("gait"))
+      .def_property_readonly(
+          "gait", [](const PyController& c) { return std::string(cpg::gait_name(c.gait())); })
+      .def_property("learning", &PyController::learning, &PyController::set_learning)
+      .def_property_readonly(
+          "telemetry", [](const PyController& c) { return telemetry(c.controller()); },
+          "Forward-model signals of the last step per leg (target d, prediction, error e, "
+          "filtered error), the BJ command and whether a reflex acts next step.")
+      .def_property_readonly(
+          "params", [](const PyController& c) { return params_to_dict(c.controller().params()); })
+      .def("save_weights", &save_controller_weights, py::arg("path"),
+           "Writes the six forward models as a weights file (control/weights_file.hpp).");
+}
+
+}  // namespace neurohex::python

@@ -1,0 +1,185 @@
+/// neurohex.Env: the simulated AMOS-II in Gymnasium's convention (no Gymnasium dependency).
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <fmt/format.h>
+
+#include <memory>
+#include <string>
+
+#include "bindings.hpp"
+#include "convert.hpp"
+#include "env.hpp"
+#include "neurohex/core/error.hpp"
+#include "neurohex/core/validate.hpp"
+#include "neurohex/cpg/gait.hpp"
+
+namespace neurohex::python {
+namespace {
+
+std::shared_ptr<PyController> make_controller(const py::handle& controller, cpg::Gait gait,
+                                              std::uint64_t seed) {
+  if (controller.is_none()) return nullptr;
+  if (py::isinstance<PyController>(controller))
+    return controller.cast<std::shared_ptr<PyController>>();
+  if (py::isinstance<py::str>(controller)) {
+    const auto name = controller.cast<std::string>();
+    control::ControllerParams params;
+    if (name == "cpg") {
+      params.ablation.adaptation = false;
+    } else if (name != "adaptive") {
+      throw InputError(fmt::format(
+          "Env: controller = \"{}\" is unknown (valid: None, \"cpg\", \"adaptive\", or a "
+          "neurohex.Controller)",
+          name));
+    }
+    return std::make_shared<PyController>(params, gait, seed);
+  }
+  throw InputError("Env: controller must be None, \"cpg\", \"adaptive\" or a neurohex.Controller");
+}
+
+EnvConfig make_config(const std::string& scenario, const std::optional<std::string>& gait,
+                      std::uint64_t seed, const py::handle& controller, const py::handle& world,
+                      int width, int height, const py::handle& camera, const py::kwargs& terrain) {
+  EnvConfig c;
+  load_from_dict(world, "Env.world", c.world);
+  c.world.terrain.kind = sim::parse_terrain(scenario);
+  if (terrain.contains("kind")) {
+    throw InputError("Env: give the terrain kind as scenario=..., not kind=...");
+  }
+  load_params(to_yaml(terrain, "Env"), "Env (terrain keywords)", c.world.terrain);
+  c.world.validate("Env");
+  c.gait = gait ? cpg::parse_gait(*gait) : scenario_gait(c.world.terrain.kind);
+  c.seed = seed;
+  require_in("Env", "render_width", width, 1, render::kMaxImageSide);
+  require_in("Env", "render_height", height, 1, render::kMaxImageSide);
+  c.render_width = width;
+  c.render_height = height;
+  load_from_dict(camera, "Env.camera", c.camera);
+  c.controller = make_controller(controller, c.gait, seed);
+  return c;
+}
+
+py::object optional_value(const std::optional<double>& v) {
+  return v ? py::object(py::float_(*v)) : py::object(py::none());
+}
+
+py::dict info(const Env& env) {
+  const auto& m = env.metrics();
+  py::dict d;
+  d["distance_m"] = m.distance_m;
+  d["lateral_drift_m"] = m.lateral_drift_m;
+  d["heading_change_deg"] = m.heading_change_deg;
+  d["max_roll_deg"] = m.max_roll_deg;
+  d["max_pitch_deg"] = m.max_pitch_deg;
+  d["energy_j"] = m.energy_j;
+  d["cost_of_transport"] = optional_value(m.cost_of_transport);
+  d["success"] = m.success ? py::object(py::bool_(*m.success)) : py::object(py::none());
+  d["reached_at_s"] = optional_value(m.reached_at_s);
+  d["flipped"] = m.flipped;
+  d["unstable"] = m.unstable;
+  d["failure"] = m.failure;
+  d["time_s"] = m.time_s;
+  d["steps"] = m.steps;
+  return d;
+}
+
+py::tuple step(Env& env, const py::handle& action) {
+  EnvStep r;
+  if (action.is_none()) {
+    py::gil_scoped_release release;
+    r = env.step(nullptr);
+  } else {
+    const auto command = to_command(action, "Env.step: action");
+    py::gil_scoped_release release;
+    r = env.step(&command);
+  }
+  return py::make_tuple(frame_to_array(r.frame), r.reward, r.terminated, r.truncated, info(env));
+}
+
+py::array_t<std::uint8_t> render_image(Env& env) {
+  const auto& img = env.render();
+  py::array_t<std::uint8_t> out({img.height, img.width, render::kRgbChannels});
+  std::copy(img.pixels.begin(), img.pixels.end(), out.mutable_data());
+  return out;
+}
+
+const char* kEnvDoc = R"(The simulated AMOS-II on a SPEC §6 terrain, Gymnasium style.
+
+Env(scenario="flat", gait=None, seed=0, controller=None, world=None, render_width=320,
+    render_height=240, camera=None, **terrain)
+  scenario:   flat, gap, obstacle, stairs, uneven
+  gait:       wave, tetrapod, caterpillar, tripod (default: the scenario's, SPEC §6); used by
+              the built-in controller
+  controller: None (Python acts), "cpg" (pure CPG), "adaptive" (fresh adaptive controller,
+              learning online) or a neurohex.Controller; step() without action lets it act
+  world:      nested dict of sim::WorldParams keys (robot, sensors, start, stand, stability)
+  camera:     dict of render::CameraParams keys
+  **terrain:  sim::TerrainParams keys, e.g. gap_width_m=0.2, obstacle_height_m=0.1
+
+reset(seed=None) -> observation; step(action=None) -> (observation, reward, terminated,
+truncated, info). Observation: shape (30,), names in neurohex.OBSERVATION_NAMES. Action:
+19 joint targets (radians), neurohex.JOINT_NAMES order.)";
+
+}  // namespace
+
+void bind_env(py::module_& m) {
+  py::class_<Env>(m, "Env", kEnvDoc)
+      .def(py::init([](const std::string& scenario, const std::optional<std::string>& gait,
+                       std::uint64_t seed, const py::handle& controller, const py::handle& world,
+                       int width, int height, const py::handle& camera, const py::kwargs& terrain) {
+             return std::make_unique<Env>(make_config(scenario, gait, seed, controller, world,
+                                                      width, height, camera, terrain));
+           }),
+           py::arg("scenario") = "flat", py::arg("gait") = py::none(), py::arg("seed") = 0,
+           py::arg("controller") = py::none(), py::arg("world") = py::none(),
+           py::arg("render_width") = 320, py::arg("render_height") = 240,
+           py::arg("camera") = py::none())
+      .def(
+          "reset",
+          [](Env& env, std::optional<std::uint64_t> seed) {
+            const SensorFrame* f = nullptr;
+            {
+              py::gil_scoped_release release;
+              f = &env.reset(seed);
+            }
+            return frame_to_array(*f);
+          },
+          py::arg("seed") = py::none(),
+          "Starts an episode (terrain and start drawn from the seed; None = previous + 1) and "
+          "returns the first observation.")
+      .def("step", &step, py::arg("action") = py::none(),
+           "One control step (1/27 s). action: 19 joint targets (radians); None = the built-in "
+           "controller acts. Returns (observation, reward, terminated, truncated, info).")
+      .def("render", &render_image, "The scene now as an RGB array of shape (height, width, 3).")
+      .def_property_readonly(
+          "info", [](const Env& env) { return info(env); }, "The run summary so far.")
+      .def_property_readonly(
+          "last_action", [](const Env& env) { return command_to_array(env.last_action()); },
+          "The 19 targets of the last step (the controller's, when it acted).")
+      .def(
+          "stand_action",
+          [](const Env& env) { return command_to_array(env.world().stand_command()); },
+          "The stand posture as an action.")
+      .def_property_readonly(
+          "scenario",
+          [](const Env& env) {
+            return std::string(sim::terrain_name(env.config().world.terrain.kind));
+          })
+      .def_property_readonly(
+          "gait", [](const Env& env) { return std::string(cpg::gait_name(env.config().gait)); })
+      .def_property_readonly("seed", &Env::episode_seed, "Seed of the current episode.")
+      .def_property_readonly("time_limit_s",
+                             [](const Env& env) { return env.world().layout().time_limit_s; })
+      .def_property_readonly(
+          "dt", [](const Env&) { return kControlStepS; }, "Seconds per step (1/27).")
+      .def_property_readonly("controller",
+                             [](const Env& env) -> py::object {
+                               if (!env.config().controller) return py::none();
+                               return py::cast(env.config().controller);
+                             })
+      .def_property_readonly("world_params",
+                             [](const Env& env) { return params_to_dict(env.world().params()); });
+}
+
+}  // namespace neurohex::python

@@ -1,0 +1,44 @@
+#pragma once
+/// @file controller_py.hpp
+/// The Python-facing adaptive controller (control::Controller) and what Env needs of it.
+///
+/// Built fresh (six untrained reservoirs from a seed, learning on) or from a weights file
+/// (control::load_weights + control::forward_models, learning off). reset() starts a new
+/// episode: the CPG, the filters, the error integrators and the backbone control restart at
+/// t = 0, while every forward-model weight learned so far is kept.
+#include <pybind11/pybind11.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "neurohex/control/controller.hpp"
+
+namespace neurohex::python {
+
+class PyController {
+ public:
+  /// Throws InputError for bad params, an unknown gait or a bad weights file.
+  PyController(const std::string& gait, std::uint64_t seed,
+               const std::optional<std::string>& weights, const pybind11::handle& params,
+               std::optional<bool> adaptation, std::optional<bool> learning);
+  /// An existing controller's parameters with adaptation switched on or off (Env modes).
+  PyController(const control::ControllerParams& params, cpg::Gait gait, std::uint64_t seed);
+
+  MotorCommand step(const SensorFrame& frame) { return controller_->step(frame); }
+  /// New episode, same learned weights (see the file comment).
+  void reset();
+
+  void set_gait(cpg::Gait gait) { controller_->set_gait(gait); }
+  cpg::Gait gait() const { return controller_->gait(); }
+  bool learning() const { return controller_->models()[0].learning(); }
+  void set_learning(bool on) { controller_->set_learning(on); }
+
+  const control::Controller& controller() const { return *controller_; }
+  control::Controller& controller() { return *controller_; }
+
+ private:
+  std::optional<control::Controller> controller_;
+};
+
+}  // namespace neurohex::python
