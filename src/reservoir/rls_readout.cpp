@@ -26,7 +26,9 @@ RlsReadout::RlsReadout(const RlsParams& params, int features, int outputs, bool 
   }
   const double initial = 1.0 / params_.beta;
   max_eigenvalue_ = params_.max_covariance_ratio * initial;
-  eigen_ = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(features);
+  // Sizes the guard's solver once (so the guard never allocates). Not through Eigen's
+  // size constructor: it leaves the solver's info field uninitialised.
+  eigen_.compute(Eigen::MatrixXd::Identity(features, features), Eigen::ComputeEigenvectors);
   work_ = Eigen::MatrixXd::Zero(features, features);
   clipped_ = Eigen::VectorXd::Zero(features);
   w_out_ = Eigen::MatrixXd::Zero(outputs, features);
