@@ -11,6 +11,9 @@
 namespace neurohex::control {
 
 namespace {
+/// Extra delay of every TC line (steps) [SPEC §2.7: 2–3 steps give a clean swing; 3 measured].
+constexpr int kRobotTcExtraDelay = 3;
+
 constexpr std::array<std::pair<BackboneMode, std::string_view>, 3> kBackboneNames = {
     {{BackboneMode::None, "none"}, {BackboneMode::Gap, "gap"}, {BackboneMode::Climb, "climb"}}};
 
@@ -29,6 +32,13 @@ double rad_to_bj_units(const cpg::JointMapParams& p, double rad) {
   return rad * 180.0 / std::numbers::pi / p.bj_range_deg;
 }
 }  // namespace
+
+cpg::CpgParams robot_cpg_params() {
+  cpg::CpgParams p;
+  p.joints.posture = cpg::StancePosture::high();
+  p.legs.tc_extra_delay = kRobotTcExtraDelay;
+  return p;
+}
 
 std::span<const std::pair<BackboneMode, std::string_view>> enum_names(BackboneMode) {
   return kBackboneNames;

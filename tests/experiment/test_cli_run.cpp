@@ -29,8 +29,10 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
+/// A folder of this test alone: CTest runs the tests of this file in parallel processes.
 fs::path scratch() {
-  const fs::path d = fs::temp_directory_path() / "neurohex_test_cli_run";
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path d = fs::temp_directory_path() / "neurohex_test_cli_run" / info->name();
   fs::create_directories(d);
   return d;
 }

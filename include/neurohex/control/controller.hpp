@@ -78,8 +78,14 @@ struct Ablation {
   }
 };
 
+/// The CPG of the robot: SPEC §2 with the two changes SPEC §2.7 measured, shared by the full
+/// system and every ablation [retuned, docs/control.md]:
+/// - the higher stance (CTr stance 20° instead of 45°, FTi −105…−95°): belly 3.7 → 5.8 cm;
+/// - the TC lines delayed by 3 steps, so a leg lifts before it swings forward (clean swing).
+cpg::CpgParams robot_cpg_params();
+
 struct ControllerParams {
-  cpg::CpgParams cpg;
+  cpg::CpgParams cpg = robot_cpg_params();
   ForwardModelParams forward_model;
   ErrorIntegratorParams integrator;
   ReflexParams reflexes;
