@@ -4,6 +4,12 @@
 # Build tree: <build>/python/neurohex/ holds the package, so `PYTHONPATH=<build>/python` imports
 # it. `cmake --install` copies it to Debian's dist-packages of that Python (below the prefix).
 
+if(NEUROHEX_SANITIZE)
+  # An ASan-instrumented extension would need libasan preloaded into python3.
+  message(STATUS "neurohex Python module: skipped with NEUROHEX_SANITIZE")
+  return()
+endif()
+
 set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
 set(PYBIND11_FINDPYTHON ON)
@@ -69,5 +75,5 @@ if(NEUROHEX_BUILD_TESTS)
   set_tests_properties(python_pytest PROPERTIES
     TIMEOUT 300
     ENVIRONMENT
-      "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};NEUROHEX_CLI=$<TARGET_FILE:neurohex>;NEUROHEX_DEFAULT_DATA_DIR=${NEUROHEX_DATA_DIR};NEUROHEX_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+      "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;NEUROHEX_CLI=$<TARGET_FILE:neurohex>;NEUROHEX_DEFAULT_DATA_DIR=${NEUROHEX_DATA_DIR};NEUROHEX_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 endif()

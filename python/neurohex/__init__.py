@@ -30,6 +30,7 @@ from ._core import (  # noqa: F401
     read_series,
     train_length,
 )
+from ._core import _bench_env_steps, _bench_world_steps  # noqa: F401  (docs/python.md)
 
 __all__ = [
     "CONTROL_STEP_S",

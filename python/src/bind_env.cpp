@@ -168,6 +168,8 @@ void bind_env(py::module_& m) {
           })
       .def_property_readonly(
           "gait", [](const Env& env) { return std::string(cpg::gait_name(env.config().gait)); })
+      .def_property_readonly("_world_step_seconds", &Env::world_step_seconds,
+                             "Wall time spent inside World::step so far (s).")
       .def_property_readonly("seed", &Env::episode_seed, "Seed of the current episode.")
       .def_property_readonly("time_limit_s",
                              [](const Env& env) { return env.world().layout().time_limit_s; })

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -14,6 +15,10 @@ namespace neurohex::python {
 namespace {
 
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 }  // namespace
 
@@ -79,9 +84,12 @@ EnvStep Env::step(const MotorCommand* action) {
     last_action_ = *action;
   }
   EnvStep out;
+  const auto start = std::chrono::steady_clock::now();
   try {
     frame_ = world_.step(last_action_);
+    world_step_s_ += seconds_since(start);
   } catch (const sim::SimulationError& e) {
+    world_step_s_ += seconds_since(start);
     metrics_.unstable = true;
     metrics_.failure = e.what();
     done_ = true;

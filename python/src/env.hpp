@@ -90,6 +90,9 @@ class Env {
   const EnvConfig& config() const { return config_; }
   std::uint64_t episode_seed() const { return episode_seed_; }
   bool done() const { return done_; }
+  /// Wall time spent inside World::step since construction (s): what the overhead
+  /// measurement subtracts from the time of a whole Env.step (docs/python.md).
+  double world_step_seconds() const { return world_step_s_; }
 
  private:
   void observe(const sim::BodyPose& pose);
@@ -106,6 +109,7 @@ class Env {
   sim::BodyPose start_pose_;
   double last_x_m_ = 0.0;
   double gravity_ = 0.0;
+  double world_step_s_ = 0.0;
   std::uint64_t episode_seed_ = 0;
   bool started_ = false;
   bool done_ = false;
