@@ -19,6 +19,9 @@ find_package(pybind11 2.10 CONFIG REQUIRED)
 # independent (a property of those targets; costs nothing measurable on x86-64).
 foreach(lib neurohex_core neurohex_reservoir neurohex_cpg neurohex_sim neurohex_render
             neurohex_control)
+  if(NOT TARGET ${lib})
+    message(FATAL_ERROR "neurohex Python module: needs the library target ${lib}")
+  endif()
   set_property(TARGET ${lib} PROPERTY POSITION_INDEPENDENT_CODE ON)
 endforeach()
 

@@ -15,6 +15,8 @@ namespace neurohex::python {
 namespace {
 
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+/// Slack of the time-limit comparison: steps·(1/27) accumulates rounding, the limit is exact.
+constexpr double kTimeLimitSlackS = 1e-9;
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -103,7 +105,8 @@ EnvStep Env::step(const MotorCommand* action) {
   observe(pose);
   out.frame = frame_;
   out.terminated = metrics_.flipped || metrics_.success.value_or(false);
-  out.truncated = !out.terminated && metrics_.time_s >= world_.layout().time_limit_s - 1e-9;
+  out.truncated =
+      !out.terminated && metrics_.time_s >= world_.layout().time_limit_s - kTimeLimitSlackS;
   done_ = out.terminated || out.truncated;
   return out;
 }

@@ -131,3 +131,18 @@ def test_render():
     assert img.std() > 1.0  # not a blank picture
     env.step(env.stand_action())
     assert env.render().shape == (48, 64, 3)
+
+
+def test_observe_mode_equals_python_loop():
+    """Env(controller="cpg").step() is the same as Python feeding a pure-CPG Controller."""
+    a = neurohex.Env(scenario="obstacle", seed=6, controller="cpg")
+    b = neurohex.Env(scenario="obstacle", seed=6)
+    ctl = neurohex.Controller(gait=b.gait, seed=6, adaptation=False)
+    obs_a, obs_b = a.reset(), b.reset()
+    np.testing.assert_array_equal(obs_a, obs_b)
+    for _ in range(60):
+        obs_a, ra, *_ = a.step()
+        obs_b, rb, *_ = b.step(ctl.step(obs_b))
+        np.testing.assert_array_equal(obs_a, obs_b)
+        assert ra == rb
+    np.testing.assert_array_equal(a.last_action, b.last_action)

@@ -138,3 +138,24 @@ def test_nrmse_matches_numpy():
     t, p = rng.normal(size=100), rng.normal(size=100)
     assert neurohex.nrmse(p, t) == pytest.approx(np.sqrt(np.mean((p - t) ** 2)) / np.std(t),
                                                   rel=1e-12)
+
+
+@pytest.mark.parametrize("input_filter", [
+    "none",
+    pytest.param("median3", marks=pytest.mark.xfail(
+        strict=True, reason="C++ defect: the model file does not store the median3 filter's "
+        "last samples (reservoir/model_file.cpp), so a loaded model restarts the filter")),
+])
+def test_pickle_round_trip_continues_exactly(input_filter):
+    import copy
+    import pickle
+
+    r = neurohex.Reservoir(seed=4, size=10, input_filter=input_filter)
+    r.fit(np.sin(np.arange(50) / 5.0), np.cos(np.arange(50) / 5.0))
+    copies = [pickle.loads(pickle.dumps(r)), copy.deepcopy(r)]
+    x = np.linspace(-1.0, 1.0, 20)
+    expected = r.run(x)
+    for other in copies:
+        assert other.params == r.params and other.seed == 4 and other.learning
+        np.testing.assert_array_equal(other.readout_weights, r.readout_weights)
+        np.testing.assert_array_equal(other.run(x), expected)
