@@ -42,6 +42,7 @@ struct RunOptionsCli {
   std::string video;
   std::vector<std::string> snapshots;
   bool json = false;
+  bool keep_going = false;
   std::optional<double> gap_width, obstacle_height, stairs_rise, stairs_tread, relief;
   std::optional<int> stairs_steps;
 };
@@ -160,6 +161,10 @@ void run(const RunOptionsCli& o) {
   }
   experiment::RunOptions options;
   options.progress = true;
+  // A scenario is over when its goal is reached or the robot has flipped (it cannot succeed
+  // any more); --keep-going walks on to the time limit.
+  options.stop_on_success = !o.keep_going;
+  options.stop_on_flip = !o.keep_going;
   options.observer = recorder.get();
   const experiment::RunResult result = experiment::run_scenario(config, options);
   experiment::write_run_outputs(dir, config, result);
@@ -195,6 +200,8 @@ Registration reg{[](CLI::App& app) {
   sub->add_option("--snapshot", o->snapshots, "save the frame of STEP as PNG: STEP:FILE.png")
       ->take_all();
   sub->add_flag("--json", o->json, "print summary.json to stdout");
+  sub->add_flag("--keep-going", o->keep_going,
+                "walk on to the time limit after success or a flip (default: stop there)");
   sub->add_option("--gap-width", o->gap_width, "gap width in m, [0, 1] (default 0.15)");
   sub->add_option("--obstacle-height", o->obstacle_height,
                   "obstacle height in m, (0, 0.5] (default 0.15)");
