@@ -271,7 +271,7 @@ Esn model_from_json(std::string_view text, std::string_view source) {
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for number overflow
     throw InputError(
         fmt::format("{}: not a valid JSON model (truncated or corrupted): {}", source, e.what()));
   }

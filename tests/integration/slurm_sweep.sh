@@ -37,11 +37,13 @@ import csv, sys
 def load(path):
     with open(path) as f:
         rows = list(csv.DictReader(f))
-    timing = {"wall_time_s", "realtime_factor"}
+    timing = {"wall_time_s", "realtime_factor", "cpu_time_s", "cpu_realtime_factor"}
     return [{k: v for k, v in r.items() if k not in timing} for r in rows]
 slurm, local = load(sys.argv[1]), load(sys.argv[2])
 assert len(slurm) == 8, f"expected 8 merged rows, got {len(slurm)}"
 assert [r["seed"] for r in slurm] == [str(s) for s in range(1, 9)], "rows out of order"
-assert slurm == local, "the Slurm sweep differs from the local sweep"
+for a, b in zip(slurm, local):
+    diff = {k: (a[k], b.get(k)) for k in a if a[k] != b.get(k)}
+    assert not diff, f"the Slurm sweep differs from the local sweep: {diff}"
 print("slurm sweep: 8 points over 4 array tasks, merged table equals the local sweep")
 PY
