@@ -5,3 +5,7 @@ neurohex_add_test(test_cli_run
   SOURCES test_cli_run.cpp
   LIBS neurohex_experiment nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_run neurohex)
+neurohex_add_test(test_limits
+  SOURCES test_limits.cpp
+  LIBS neurohex_experiment nlohmann_json::nlohmann_json)
+add_dependencies(test_limits neurohex)
