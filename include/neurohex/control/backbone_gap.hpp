@@ -21,9 +21,13 @@
 namespace neurohex::control {
 
 struct GapBackboneParams {
-  double drive_cap = 260.0;          ///< A_cap [ref]
-  double trigger = 50.0;             ///< mean front A_prev that starts the sequence [ref]
-  double up_divisor = 400.0;         ///< BJ up = Ā_prev/400 in [−1,1] units [ref]
+  double drive_cap = 260.0;  ///< A_cap [ref]
+  /// Mean front A_prev that starts the sequence [retuned from the [ref] 50: at 27 Hz the front
+  /// legs' A_prev over the gap peaks at 40–60 on the first stances; gap runs seeds 1–5 crossed
+  /// 4/5 with 50 and 5/5 with 25, faster (docs/control.md)].
+  double trigger = 25.0;
+  /// BJ up = Ā_prev/up_divisor in [−1,1] units [retuned from the [ref] 400 with the trigger].
+  double up_divisor = 250.0;
   double down_command = -0.1;        ///< BJ during the bend-down phase [ref]
   double normal_command = -0.05;     ///< BJ normal posture, −0.05·45° ≈ −2° [ref]
   int up_steps = 216;                ///< end of lean-up: 80 [ref] × 2.7
