@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -74,7 +75,7 @@ struct Report {
   ReproduceOptions o;
   std::string weights;
   nlohmann::json train_log;
-  std::vector<std::string> figures;  // markdown blocks
+  std::vector<std::pair<std::string, std::string>> figures;  // name, markdown block
   std::vector<std::string> notes;
   std::vector<Fig3Point> fig3_real, fig3_sim;
   double fig4_moved_share = kNaN;
@@ -98,12 +99,13 @@ void figure(Report& r, const std::string& name, const std::string& script, const
   const fs::path plots = env_or("NEUROHEX_PLOTS_DIR", r.o.plots_dir, NEUROHEX_REPRO_PLOTS_DIR);
   if (run_plot(r.o.python, plots / (script + ".py"), csv_path, png)) {
     ++r.png_count;
-    r.figures.push_back(
-        fmt::format("![{0}]({0}.png)\n\n*{1}* Data: [{0}.csv]({0}.csv).\n", name, caption));
+    r.figures.emplace_back(
+        name, fmt::format("![{0}]({0}.png)\n\n*{1}* Data: [{0}.csv]({0}.csv).\n", name, caption));
   } else {
     r.notes.push_back(fmt::format("{}.png: plotting failed (see {}.png.log); the data is in {}.csv",
                                   name, name, name));
-    r.figures.push_back(fmt::format("*{0} — plot failed; data: [{0}.csv]({0}.csv).*\n", name));
+    r.figures.emplace_back(name,
+                           fmt::format("*{0} — plot failed; data: [{0}.csv]({0}.csv).*\n", name));
   }
 }
 
@@ -244,7 +246,7 @@ void stage_scenarios(Report& r) {
         names.emplace_back(ablation_kind_name(k));
       }
   progress_line(r.o.progress, fmt::format("ablation table: {} runs", configs.size()));
-  r.table = run_rows(configs, names, r.o.threads);
+  r.table = run_rows(configs, names, r.o.threads, r.o.progress);
   write(r.o.out / "ablations.csv", run_rows_csv(r.table));
   configs.clear();
   names.clear();
@@ -257,7 +259,7 @@ void stage_scenarios(Report& r) {
         names.emplace_back("full");
       }
   progress_line(r.o.progress, fmt::format("gait x scenario matrix: {} runs", configs.size()));
-  r.matrix = run_rows(configs, names, r.o.threads);
+  r.matrix = run_rows(configs, names, r.o.threads, r.o.progress);
   write(r.o.out / "gait_matrix.csv", run_rows_csv(r.matrix));
   if (r.s.limits) {
     progress_line(r.o.progress, "limits (gap, obstacle)");
@@ -292,6 +294,11 @@ Cell cell(const std::vector<RunRow>& rows, const std::string& scenario, const st
     }
   }
   return c;
+}
+
+int count_at_least(const std::vector<double>& v, double lo) {
+  return static_cast<int>(
+      std::count_if(v.begin(), v.end(), [lo](double x) { return x >= lo - 1e-9; }));
 }
 
 const std::vector<std::string> kScenarioNames = {"gap", "obstacle", "stairs", "uneven"};
@@ -360,6 +367,7 @@ std::pair<std::string, std::string> best_gait(const Report& r, const std::string
       bc = c;
     }
   }
+  if (bc.k == 0) return {"", fmt::format("no gait succeeded ({} runs each)", bc.n)};
   return {best,
           fmt::format("{} ({} in {} s)", best, fraction(bc.k, bc.n), number(bc.mean_time(), 1))};
 }
@@ -433,7 +441,7 @@ std::vector<Claim> claims(const Report& r) {
       lo_ip = std::min(lo_ip, a), hi_ip = std::max(hi_ip, a);
       lo_off = std::min(lo_off, b), hi_off = std::max(hi_off, b);
     }
-    if (hi_ip >= lo_ip)
+    if (hi_ip > lo_ip - 1e-12 && count_at_least(r.s.fig3_radii, kPaperRadius) >= 2)
       c.push_back({"Fig. 3a: flat for SR ≥ 0.95 with IP (" + where + ")", "flat thanks to IP",
                    fmt::format("spread of medians over SR ≥ 0.95: with IP {:.3f}, without {:.3f} "
                                "(flat = ≤ {})",
@@ -474,10 +482,11 @@ std::vector<Claim> claims(const Report& r) {
     tmpl_k += cell(r.table, s, "template", false).k;
     n += cell(r.table, s, "full", false).n;
   }
-  c.push_back({"the reservoir earns its place over the template predictor", "– (no ablation)",
+  c.push_back({"the reservoir earns its place over the template predictor (more successes)",
+               "– (no ablation)",
                fmt::format("successes over the 4 scenarios: reservoir {}, template {}",
                            fraction(full_k, n), fraction(tmpl_k, n)),
-               n ? yes_no(full_k >= tmpl_k) : "n/a"});
+               n ? yes_no(full_k > tmpl_k) : "n/a"});
   return c;
 }
 
@@ -489,16 +498,20 @@ std::string report_text(const Report& r, const std::vector<Claim>& cl, double wa
   std::string t = "# neurohex: reproduction of Manoonpong et al., IJCNN 2014\n\n";
   t += fmt::format(
       "Mode **{}**, {} thread(s), {:.0f} s wall time. Weights: `{}`. Fig. 3: {} trial(s) per "
-      "point. Scenario tables: seeds 1…{} (ablations), 1…{} (gait matrix). Limits: {} seed(s), "
-      "resolution {} m. Rerun: `neurohex reproduce{} --out DIR`.\n\n",
+      "point. Scenario tables: seeds 1…{} (ablations), 1…{} (gait matrix). Limits: {}. Rerun: "
+      "`neurohex reproduce{} --out DIR`.\n\n",
       mode_name(r.o.mode), r.o.threads, wall_s, r.weights, r.s.fig3_trials, r.s.table_seeds,
-      r.s.matrix_seeds, r.s.limit_seeds, r.s.limit_resolution,
+      r.s.matrix_seeds,
+      r.s.limits ? fmt::format("{} seed(s), resolution {} m", r.s.limit_seeds, r.s.limit_resolution)
+                 : std::string("skipped"),
       r.o.mode == ReproduceMode::Quick ? " --quick" : "");
   t += "## Claims\n\n| claim | paper | measured | holds |\n|---|---|---|---|\n";
   for (const auto& c : cl)
     t += fmt::format("| {} | {} | {} | {} |\n", c.claim, c.paper, c.measured, c.holds);
   t += "\n## Figures\n\n";
-  for (const auto& f : r.figures) t += f + "\n";
+  auto figs = r.figures;
+  std::sort(figs.begin(), figs.end());
+  for (const auto& f : figs) t += f.second + "\n";
   t += "## Ablations (SPEC §7 a–d)\n\nDefault terrain of each scenario, learning off, each "
        "scenario's SPEC gait. Per-run rows: [ablations.csv](ablations.csv).\n\n" +
        ablation_table(r);

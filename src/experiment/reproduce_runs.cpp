@@ -1,6 +1,8 @@
 // The scenario stages of `neurohex reproduce`: tables, Fig. 5, Fig. 6, Fig. 7 and the limits.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -48,8 +50,11 @@ RunConfig scenario_config(sim::TerrainKind scenario, const std::string& gait, Ab
 }
 
 std::vector<RunRow> run_rows(const std::vector<RunConfig>& configs,
-                             const std::vector<std::string>& ablation_names, int threads) {
+                             const std::vector<std::string>& ablation_names, int threads,
+                             bool progress) {
   std::vector<RunRow> rows(configs.size());
+  std::atomic<std::size_t> done{0};
+  const std::size_t every = std::max<std::size_t>(1, configs.size() / 10);
   parallel_for(configs.size(), threads, [&](std::size_t i) {
     const RunConfig& c = configs[i];
     c.validate("reproduce");
@@ -64,6 +69,9 @@ std::vector<RunRow> run_rows(const std::vector<RunConfig>& configs,
     row.time_s = row.success ? r.success_time_s : std::nullopt;
     row.distance_m = r.metrics.distance_m;
     row.flipped = r.flipped;
+    const std::size_t d = ++done;
+    if (d % every == 0 || d == configs.size())
+      progress_line(progress, fmt::format("  {}/{} runs", d, configs.size()));
   });
   return rows;
 }

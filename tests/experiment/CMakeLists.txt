@@ -9,3 +9,7 @@ neurohex_add_test(test_limits
   SOURCES test_limits.cpp
   LIBS neurohex_experiment nlohmann_json::nlohmann_json)
 add_dependencies(test_limits neurohex)
+neurohex_add_test(test_reproduce
+  SOURCES test_reproduce.cpp
+  LIBS neurohex_experiment nlohmann_json::nlohmann_json)
+add_dependencies(test_reproduce neurohex)

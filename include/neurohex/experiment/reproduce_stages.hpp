@@ -52,9 +52,11 @@ struct RunRow {
 /// and ablation, learning off.
 RunConfig scenario_config(sim::TerrainKind scenario, const std::string& gait, AblationKind ablation,
                           const std::string& weights, const ReproduceSettings& settings);
-/// Runs each config (stop on success or flip, no CSV) on `threads` threads.
+/// Runs each config (stop on success or flip, no CSV) on `threads` threads; with `progress`, a
+/// line on stderr after every tenth of the runs.
 std::vector<RunRow> run_rows(const std::vector<RunConfig>& configs,
-                             const std::vector<std::string>& ablation_names, int threads);
+                             const std::vector<std::string>& ablation_names, int threads,
+                             bool progress = false);
 std::string run_rows_csv(const std::vector<RunRow>& rows);
 
 /// Fig. 5: flat runs of each trained gait; CSV gait,step,time_s,input,target,prediction.
