@@ -214,9 +214,11 @@ void stage_fig4(Report& r) {
 
 void stage_scenarios(Report& r) {
   progress_line(r.o.progress, "Fig. 6: the gap run");
-  figure(r, "fig6_gap", "fig6", fig6_csv(r.weights, r.s, &r.fig6_crossed),
-         "Fig. 6: crossing the 0.15 m gap with the caterpillar gait: R1's error, A and A_prev; "
-         "the BJ command and angle; R1's TC, CTr and FTi.");
+  const std::string fig6 = fig6_csv(r.weights, r.s, &r.fig6_crossed);
+  figure(r, "fig6_gap", "fig6", fig6,
+         fmt::format("Fig. 6: the 0.15 m gap with the caterpillar gait, seed 1 (crossed: {}): "
+                     "R1's error, A and A_prev; the BJ command and angle; R1's TC, CTr and FTi.",
+                     yes_no(r.fig6_crossed)));
   for (const auto s :
        {sim::TerrainKind::Obstacle, sim::TerrainKind::Stairs, sim::TerrainKind::Uneven}) {
     const std::string name = fmt::format("fig7_{}", sim::terrain_name(s));
