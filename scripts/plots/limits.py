@@ -22,7 +22,8 @@ def main():
         ax.set_ylabel(f"widest {what} passed (cm)" if s == "gap" else f"highest {what} (cm)")
         ax.set_title(f"{s} (ratio of {float(sel[0]['reference_length_m']) * 100:.1f} cm)")
         ax.tick_params(axis="x", rotation=30)
-        ax.legend(fontsize=8)
+        ax.set_ylim(0, max(values + [15]) * 1.2)
+        ax.legend(fontsize=8, loc="lower right")
         ax.grid(True, axis="y", alpha=0.3)
     save(fig, png)
 

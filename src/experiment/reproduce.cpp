@@ -535,6 +535,8 @@ std::string report_text(const Report& r, const std::vector<Claim>& cl, double wa
 ReproduceSettings ReproduceSettings::for_mode(ReproduceMode mode) {
   ReproduceSettings s;
   s.fig3_radii = range_values(0.1, 1.5, 0.1);  // SPEC §7.1
+  s.fig3_radii.push_back(kPaperRadius);        // Table I's value, used by the claims
+  std::sort(s.fig3_radii.begin(), s.fig3_radii.end());
   s.fig3_sizes = {10, 20, 30, 40, 50, 60, 70, 80, 90, 100};
   if (mode == ReproduceMode::Quick) {
     s.fig3_trials = 3;
