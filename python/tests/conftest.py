@@ -18,7 +18,8 @@ FM_DATA = DATA_DIR / "amos2-tetrapod-ctr-footcontact"
 @pytest.fixture(scope="session")
 def fm_data():
     if not (FM_DATA / "InputData_4000.txt").exists():
-        pytest.fail(f"real data missing: {FM_DATA} (set NEUROHEX_DATA_DIR)")
+        # Like the C++ real-data tests: a visible skip where shared/data is absent (CI has it).
+        pytest.skip(f"SKIPPED: real data missing: {FM_DATA} (set NEUROHEX_DATA_DIR)")
     return FM_DATA
 
 
