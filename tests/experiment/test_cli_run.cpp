@@ -10,45 +10,24 @@
 #include <sstream>
 #include <string>
 
+#include "../support/cli_test.hpp"
 #include "neurohex/render/renderer.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliResult {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
+using neurohex::test::CliResult;
+using neurohex::test::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-/// A folder of this test alone: CTest runs the tests of this file in parallel processes.
 fs::path scratch() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path d = fs::temp_directory_path() / "neurohex_test_cli_run" / info->name();
-  fs::create_directories(d);
-  return d;
+  return neurohex::test::scratch_dir("test_cli_run");
 }
 
 /// Runs `neurohex run` with the pure CPG (these tests are about the runner, not the forward
-/// models; tests/experiment/test_cli_adaptive.cpp covers --weights and the ablations).
+/// models; tests/experiment/test_limits.cpp and the reproduce test cover --weights).
 CliResult run_cli(const std::string& args, const std::string& env = "") {
-  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-  const std::string cmd = env + " " + NEUROHEX_CLI + std::string(" run --no-adaptation ") + args +
-                          " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  CliResult r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+  return neurohex::test::run_neurohex("run --no-adaptation " + args, scratch(), env);
 }
 
 TEST(CliRun, WritesTheRunFolderAndPrintsJson) {

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "../support/cli_test.hpp"
 #include "neurohex/core/error.hpp"
 #include "neurohex/experiment/limits.hpp"
 
@@ -111,32 +112,14 @@ TEST(Ablations, NamesParseAndApply) {
   EXPECT_TRUE(c.agent.ablation.reflexes);
 }
 
-struct CliResult {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using neurohex::test::CliResult;
 
 fs::path scratch() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path d = fs::temp_directory_path() / "neurohex_test_limits" / info->name();
-  fs::create_directories(d);
-  return d;
+  return neurohex::test::scratch_dir("test_limits");
 }
 
 CliResult cli(const std::string& args) {
-  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-  const std::string cmd =
-      std::string(NEUROHEX_CLI) + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  return neurohex::test::run_neurohex(args, scratch());
 }
 
 TEST(CliLimits, BadInputsExitWithTwo) {

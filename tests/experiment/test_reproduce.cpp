@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "../support/cli_test.hpp"
 #include "neurohex/core/error.hpp"
 #include "neurohex/experiment/reproduce.hpp"
 #include "neurohex/experiment/reproduce_util.hpp"
@@ -22,26 +23,14 @@ namespace {
 namespace fs = std::filesystem;
 namespace repro = neurohex::experiment::repro;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using neurohex::test::slurp;
 
 fs::path scratch() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path d = fs::temp_directory_path() / "neurohex_test_reproduce" / info->name();
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return neurohex::test::scratch_dir("test_reproduce", /*fresh=*/true);
 }
 
 int cli(const std::string& args, const fs::path& dir) {
-  const std::string cmd = std::string(NEUROHEX_CLI) + " " + args + " >" +
-                          (dir / "stdout.txt").string() + " 2>" + (dir / "stderr.txt").string();
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return neurohex::test::run_neurohex(args, dir).code;
 }
 
 TEST(ReproduceUtil, CsvColumnsPicksNamedColumnsAndNamesMissingOnes) {
