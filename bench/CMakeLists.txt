@@ -6,5 +6,5 @@ foreach(layer reservoir cpg sim render control experiment sweep)
   endif()
 endforeach()
 if(TARGET bench_sim)
-  target_link_libraries(bench_sim PRIVATE neurohex_cpg)  # closed-loop step with the CPG
+  target_link_libraries(bench_sim PRIVATE neurohex_cpg neurohex_experiment)  # CPG loop, SPEC gaits
 endif()

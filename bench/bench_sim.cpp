@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "neurohex/cpg/cpg.hpp"
+#include "neurohex/experiment/run_config.hpp"
 #include "neurohex/sim/world.hpp"
 
 namespace {
@@ -20,20 +21,6 @@ sim::WorldParams world_params(int terrain) {
   return p;
 }
 
-cpg::Gait gait_for(sim::TerrainKind kind) {
-  switch (kind) {
-    case sim::TerrainKind::Gap:
-      return cpg::Gait::Caterpillar;
-    case sim::TerrainKind::Obstacle:
-    case sim::TerrainKind::Stairs:
-      return cpg::Gait::Wave;
-    case sim::TerrainKind::Uneven:
-      return cpg::Gait::Tetrapod;
-    default:
-      return cpg::Gait::Tripod;
-  }
-}
-
 void set_rtf(benchmark::State& state) {
   state.counters["rtf"] = benchmark::Counter(
       kControlStepS * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -43,9 +30,9 @@ void BM_PhysicsStep(benchmark::State& state) {
   const auto p = world_params(static_cast<int>(state.range(0)));
   sim::World world(p);
   SensorFrame frame = world.reset(1);
-  cpg::Cpg cpg({}, cpg::gait_mi(gait_for(p.terrain.kind)));
+  cpg::Cpg cpg({}, cpg::gait_mi(experiment::default_gait(p.terrain.kind)));
   cpg::CpgInput in;
-  in.mi = cpg::gait_mi(gait_for(p.terrain.kind));
+  in.mi = cpg::gait_mi(experiment::default_gait(p.terrain.kind));
   std::vector<MotorCommand> commands;
   for (int t = 0; t < kRecordedSteps; ++t) {
     in.yaw_rad = frame.yaw_rad;
@@ -69,7 +56,7 @@ void BM_PhysicsStep(benchmark::State& state) {
 void BM_ClosedLoopCpgStep(benchmark::State& state) {
   const auto p = world_params(static_cast<int>(state.range(0)));
   sim::World world(p);
-  const double mi = cpg::gait_mi(gait_for(p.terrain.kind));
+  const double mi = cpg::gait_mi(experiment::default_gait(p.terrain.kind));
   cpg::Cpg cpg({}, mi);
   cpg::CpgInput in;
   in.mi = mi;

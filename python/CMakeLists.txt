@@ -18,7 +18,7 @@ find_package(pybind11 2.10 CONFIG REQUIRED)
 # The layers are static libraries linked into a shared object: they must be position
 # independent (a property of those targets; costs nothing measurable on x86-64).
 foreach(lib neurohex_core neurohex_reservoir neurohex_cpg neurohex_sim neurohex_render
-            neurohex_control)
+            neurohex_control neurohex_experiment)
   if(NOT TARGET ${lib})
     message(FATAL_ERROR "neurohex Python module: needs the library target ${lib}")
   endif()
@@ -38,7 +38,8 @@ pybind11_add_module(neurohex_python MODULE NO_EXTRAS
   src/bench.cpp)
 target_include_directories(neurohex_python PRIVATE src)
 target_link_libraries(neurohex_python PRIVATE
-  neurohex_core neurohex_reservoir neurohex_cpg neurohex_sim neurohex_render neurohex_control)
+  neurohex_core neurohex_reservoir neurohex_cpg neurohex_sim neurohex_render neurohex_control
+  neurohex_experiment)
 set_target_properties(neurohex_python PROPERTIES
   OUTPUT_NAME _core
   CXX_VISIBILITY_PRESET hidden

@@ -13,6 +13,7 @@
 #include "neurohex/core/error.hpp"
 #include "neurohex/core/validate.hpp"
 #include "neurohex/cpg/gait.hpp"
+#include "neurohex/experiment/run_config.hpp"
 
 namespace neurohex::python {
 namespace {
@@ -49,7 +50,7 @@ EnvConfig make_config(const std::string& scenario, const std::optional<std::stri
   }
   load_params(to_yaml(terrain, "Env"), "Env (terrain keywords)", c.world.terrain);
   c.world.validate("Env");
-  c.gait = gait ? cpg::parse_gait(*gait) : scenario_gait(c.world.terrain.kind);
+  c.gait = gait ? cpg::parse_gait(*gait) : experiment::default_gait(c.world.terrain.kind);
   c.seed = seed;
   require_in("Env", "render_width", width, 1, render::kMaxImageSide);
   require_in("Env", "render_height", height, 1, render::kMaxImageSide);

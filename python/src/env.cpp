@@ -24,21 +24,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-cpg::Gait scenario_gait(sim::TerrainKind scenario) {
-  switch (scenario) {
-    case sim::TerrainKind::Gap:
-      return cpg::Gait::Caterpillar;
-    case sim::TerrainKind::Obstacle:
-    case sim::TerrainKind::Stairs:
-      return cpg::Gait::Wave;
-    case sim::TerrainKind::Uneven:
-      return cpg::Gait::Tetrapod;
-    case sim::TerrainKind::Flat:
-      break;
-  }
-  return cpg::Gait::Tripod;
-}
-
 Env::Env(EnvConfig config)
     : config_(std::move(config)),
       world_(config_.world),

@@ -27,10 +27,6 @@
 
 namespace neurohex::python {
 
-/// The gait SPEC §6 uses for a scenario (flat tripod, gap caterpillar, obstacle and stairs
-/// wave, uneven tetrapod).
-cpg::Gait scenario_gait(sim::TerrainKind scenario);
-
 /// The run summary so far (the metrics of issue 4 plus the SPEC §6 verdict).
 struct EpisodeMetrics {
   double distance_m = 0.0;                  ///< rear CoM x progress since reset
