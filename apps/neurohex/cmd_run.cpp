@@ -3,7 +3,7 @@
 ///   neurohex run --scenario NAME [--gait NAME] [--steps N] [--seed S] [--config FILE]
 ///                [--weights FILE] [--no-adaptation] [--ablate reflexes|backbone]…
 ///                [--forward-model reservoir|template]
-///                [--out DIR] [--video FILE.mp4] [--snapshot STEP:FILE.png]…
+///                [--out DIR] [--video FILE.mp4] [--snapshot STEP:FILE.png]… [--view NAME]
 ///                [--json] [--gap-width M] [--obstacle-height M] [--stairs-steps N]
 ///                [--stairs-rise M] [--stairs-tread M] [--relief M]
 /// Writes DIR/config.yaml (resolved), DIR/series.csv, DIR/summary.json. Exit 0 = ran (and
@@ -40,6 +40,7 @@ struct RunOptionsCli {
   std::string forward_model;
   std::string out;
   std::string video;
+  std::string view = "three_quarter";
   std::vector<std::string> snapshots;
   bool json = false;
   bool keep_going = false;
@@ -155,9 +156,11 @@ void run(const RunOptionsCli& o) {
     require_writable(o.video);
     video = o.video;
   }
+  experiment::RecorderParams params;
+  params.camera = render::camera_preset(o.view, "--view");
   std::unique_ptr<experiment::Recorder> recorder;
   if (video || !snaps.empty()) {
-    recorder = std::make_unique<experiment::Recorder>(experiment::RecorderParams{}, video, snaps);
+    recorder = std::make_unique<experiment::Recorder>(params, video, snaps);
   }
   experiment::RunOptions options;
   options.progress = true;
@@ -199,6 +202,9 @@ Registration reg{[](CLI::App& app) {
   sub->add_option("--video", o->video, "render an MP4 video (needs ffmpeg)");
   sub->add_option("--snapshot", o->snapshots, "save the frame of STEP as PNG: STEP:FILE.png")
       ->take_all();
+  sub->add_option("--view", o->view,
+                  "camera of --video/--snapshot: three_quarter | side | front | top")
+      ->capture_default_str();
   sub->add_flag("--json", o->json, "print summary.json to stdout");
   sub->add_flag("--keep-going", o->keep_going,
                 "walk on to the time limit after success or a flip (default: stop there)");

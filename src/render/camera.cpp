@@ -1,6 +1,11 @@
 #include <array>
 
+#include <fmt/format.h>
+
+#include <string>
+
 #include "mjv_camera.hpp"
+#include "neurohex/core/error.hpp"
 #include "neurohex/core/validate.hpp"
 
 namespace neurohex::render {
@@ -12,7 +17,34 @@ constexpr std::array<std::pair<CameraMode, std::string_view>, 2> kModeNames{{
     {CameraMode::Tracking, "tracking"},
     {CameraMode::Fixed, "fixed"},
 }};
+// Views of camera_preset [choose]: distances frame the 0.5 m robot with a leg's length around
+// it at 640×480; the side view is 12° above level so the feet and the terrain edge stay visible.
+struct Preset {
+  std::string_view name;
+  double distance_m, azimuth_deg, elevation_deg;
+};
+constexpr std::array<Preset, 4> kPresets{{
+    {"three_quarter", 1.6, 60.0, -25.0},
+    {"side", 1.4, 90.0, -12.0},
+    {"front", 1.3, 180.0, -10.0},
+    {"top", 1.4, 90.0, -89.0},
+}};
 }  // namespace
+
+CameraParams camera_preset(std::string_view name, std::string_view option) {
+  std::string names;
+  for (const Preset& p : kPresets) {
+    if (p.name == name) {
+      CameraParams c;
+      c.distance_m = p.distance_m;
+      c.azimuth_deg = p.azimuth_deg;
+      c.elevation_deg = p.elevation_deg;
+      return c;
+    }
+    names += (names.empty() ? "" : ", ") + std::string(p.name);
+  }
+  throw InputError(fmt::format("{} {}: unknown view; valid: {}", option, name, names));
+}
 
 std::span<const std::pair<CameraMode, std::string_view>> enum_names(CameraMode) {
   return kModeNames;

@@ -90,6 +90,7 @@ TEST(CliRun, BadInputExitsWith2AndSaysWhy) {
   expect_bad_input("--scenario flat --steps 0" + out, "--steps");
   expect_bad_input("--scenario flat --steps 10 --snapshot 11:x.png" + out, "--snapshot");
   expect_bad_input("--scenario flat --steps 10 --snapshot 5:x.jpg" + out, "--snapshot");
+  expect_bad_input("--scenario flat --steps 10 --view diagonal" + out, "--view diagonal");
   expect_bad_input("--scenario flat --out /proc/neurohex_cannot_write",
                    "/proc/neurohex_cannot_write");
   const fs::path cfg = scratch() / "bad.yaml";

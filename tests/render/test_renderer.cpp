@@ -118,6 +118,34 @@ TEST(Renderer, LookatOffsetShiftsTheView) {
   EXPECT_LT(testing::red_fraction_near_centre(image, kCentreSide), 0.1);
 }
 
+TEST(CameraPreset, NamedViewsDifferAndUnknownNamesAreRefused) {
+  const CameraParams three_quarter = camera_preset("three_quarter", "--view");
+  EXPECT_EQ(three_quarter.azimuth_deg, CameraParams{}.azimuth_deg) << "the default view";
+  const CameraParams side = camera_preset("side", "--view");
+  EXPECT_EQ(side.azimuth_deg, 90.0) << "looks along +y, from the robot's right";
+  EXPECT_LT(camera_preset("top", "--view").elevation_deg, -80.0);
+  for (const char* name : {"three_quarter", "side", "front", "top"}) {
+    EXPECT_NO_THROW(camera_preset(name, "--view").validate("test")) << name;
+  }
+  try {
+    camera_preset("diagonal", "--view");
+    FAIL() << "an unknown view must be refused";
+  } catch (const neurohex::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--view diagonal"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("side"), std::string::npos) << "lists the valid names";
+  }
+}
+
+TEST(CameraPreset, SideViewShowsTheBoxAtTheCentre) {
+  NEUROHEX_REQUIRE_EGL();
+  Scene scene;
+  Renderer renderer(scene.model, kWidth, kHeight);
+  CameraParams camera = camera_preset("side", "--view");
+  camera.track_body = scene.box_body;
+  const RgbImage image = renderer.render(scene.model, scene.data, camera);
+  EXPECT_GT(testing::red_fraction_near_centre(image, kCentreSide), 0.9);
+}
+
 TEST(Renderer, ImageLargerThanTheModelsOffscreenBufferWorks) {
   NEUROHEX_REQUIRE_EGL();
   Scene scene;

@@ -45,12 +45,15 @@ struct GaitBehaviour {
   }
 };
 
-/// Behaviour per gait preset (SPEC §2.2, §5; the gap mode switches searching and elevation
-/// off as the [ref] did).
+/// Behaviour per gait preset (SPEC §2.2, §5). The gap mode switches searching off as the [ref]
+/// did (a leg searching down into a 30 cm gap only loses more ground), but keeps elevation on
+/// [retuned from the [ref]'s off: front feet that swing into the far platform's face lift over
+/// it instead of pushing against it; 15 cm gap seeds 1–30 crossed 29/30 against 2 failures in
+/// 12 with it off, docs/control.md].
 struct GaitBehaviours {
   GaitBehaviour wave{BackboneMode::Climb, true, true};
   GaitBehaviour tetrapod{BackboneMode::None, true, true};
-  GaitBehaviour caterpillar{BackboneMode::Gap, false, false};
+  GaitBehaviour caterpillar{BackboneMode::Gap, false, true};
   GaitBehaviour tripod{BackboneMode::None, true, true};
 
   const GaitBehaviour& at(cpg::Gait gait) const;

@@ -61,4 +61,9 @@ struct CameraParams {
   }
 };
 
+/// Named views for `neurohex run --view`: "three_quarter" (the default CameraParams), "side"
+/// (from the robot's right, level: shows leg heights, body sag and the backbone), "front"
+/// (from ahead), "top" (from above). Throws InputError naming `option` and the valid names.
+CameraParams camera_preset(std::string_view name, std::string_view option);
+
 }  // namespace neurohex::render
