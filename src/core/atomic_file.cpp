@@ -2,19 +2,52 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <charconv>
 #include <cstring>
+#include <string>
 
 #include "neurohex/core/error.hpp"
 
 namespace neurohex {
 
 namespace {
+/// A temporary sibling is named ".<file name><kTempMarker><pid of the writer>".
+constexpr std::string_view kTempMarker = ".tmp.";
+
+std::string temp_prefix(const std::filesystem::path& path) {
+  return fmt::format(".{}{}", path.filename().string(), kTempMarker);
+}
+
 std::filesystem::path temp_sibling(const std::filesystem::path& path) {
-  return path.parent_path() /
-         fmt::format(".{}.tmp.{}", path.filename().string(), static_cast<long>(::getpid()));
+  return path.parent_path() / fmt::format("{}{}", temp_prefix(path), static_cast<long>(::getpid()));
+}
+
+/// True when `pid` names no live process (kill(pid, 0) with ESRCH): its temporary file is
+/// left over from a process that was killed before it could rename it into place.
+bool writer_is_gone(std::string_view pid_text) {
+  long pid = 0;
+  const auto [end, ec] = std::from_chars(pid_text.data(), pid_text.data() + pid_text.size(), pid);
+  if (ec != std::errc() || end != pid_text.data() + pid_text.size() || pid <= 0) return false;
+  return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+}
+
+/// Removes the temporary siblings of path left by dead writers; best effort, never throws.
+void remove_stale_siblings(const std::filesystem::path& path) {
+  const auto dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+  const std::string prefix = temp_prefix(path);
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    if (writer_is_gone(std::string_view(name).substr(prefix.size()))) {
+      std::error_code ignored;
+      std::filesystem::remove(it->path(), ignored);
+    }
+  }
 }
 
 void write_all(int fd, std::string_view content, const std::filesystem::path& tmp) {
@@ -30,30 +63,44 @@ void write_all(int fd, std::string_view content, const std::filesystem::path& tm
     left -= static_cast<std::size_t>(n);
   }
 }
+
+/// Writes, flushes to disk and closes; the file is complete on disk when this returns.
+void write_and_sync(int fd, std::string_view content, const std::filesystem::path& tmp) {
+  try {
+    write_all(fd, content, tmp);
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+  const bool synced = ::fsync(fd) == 0;
+  const int sync_err = errno;
+  const bool closed = ::close(fd) == 0;
+  if (!synced || !closed) {
+    throw InputError(fmt::format("{}: cannot flush to disk: {}", tmp.string(),
+                                 std::strerror(synced ? errno : sync_err)));
+  }
+}
 }  // namespace
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
   const auto tmp = temp_sibling(path);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) {
-    throw InputError(
-        fmt::format("{}: cannot write here: {}", path.string(), std::strerror(errno)));
+    throw InputError(fmt::format("{}: cannot write here: {}", path.string(), std::strerror(errno)));
   }
   try {
-    write_all(fd, content, tmp);
+    write_and_sync(fd, content, tmp);
   } catch (...) {
-    ::close(fd);
     ::unlink(tmp.c_str());
     throw;
   }
-  ::fsync(fd);
-  ::close(fd);
   if (::rename(tmp.c_str(), path.c_str()) != 0) {
     const int err = errno;
     ::unlink(tmp.c_str());
-    throw InputError(fmt::format("{}: cannot rename into place: {}", path.string(),
-                                 std::strerror(err)));
+    throw InputError(
+        fmt::format("{}: cannot rename into place: {}", path.string(), std::strerror(err)));
   }
+  remove_stale_siblings(path);
 }
 
 void require_writable(const std::filesystem::path& path) {

@@ -206,6 +206,12 @@ void write_run_outputs(const std::filesystem::path& dir, const RunConfig& config
   std::filesystem::create_directories(dir, ec);
   if (ec)
     throw InputError(fmt::format("cannot create output folder {}: {}", dir.string(), ec.message()));
+  // summary.json marks the set complete: an older one goes first and the new one is written
+  // last, so a folder with a summary.json never mixes files of two runs.
+  std::filesystem::remove(dir / "summary.json", ec);
+  if (ec)
+    throw InputError(fmt::format("{}: cannot replace the old summary: {}",
+                                 (dir / "summary.json").string(), ec.message()));
   write_file_atomically(dir / "config.yaml", resolved_config_yaml(config));
   write_file_atomically(dir / "series.csv", result.series_csv);
   write_file_atomically(dir / "summary.json", result.summary.dump(2) + "\n");

@@ -8,6 +8,7 @@
 #include "neurohex/control/weights_file.hpp"
 #include "neurohex/core/atomic_file.hpp"
 #include "neurohex/core/config.hpp"
+#include "neurohex/core/error.hpp"
 #include "neurohex/core/validate.hpp"
 #include "neurohex/experiment/adaptive_agent.hpp"
 #include "neurohex/experiment/progress.hpp"
@@ -119,6 +120,14 @@ nlohmann::json nrmse_json(const std::vector<std::array<double, kLegCount>>& tabl
   }
   return out;
 }
+void remove_old_weights(const std::filesystem::path& path) {
+  std::error_code ec;
+  std::filesystem::remove(path, ec);
+  if (ec) {
+    throw InputError(
+        fmt::format("{}: cannot replace the old weights file: {}", path.string(), ec.message()));
+  }
+}
 }  // namespace
 
 std::span<const std::pair<TrainProtocol, std::string_view>> enum_names(TrainProtocol) {
@@ -211,9 +220,13 @@ void write_training_outputs(const std::filesystem::path& path, const TrainConfig
   for (std::size_t i = 0; i < kLegCount; ++i) ptrs[i] = &result.controller->models()[i].network();
   nlohmann::json meta = result.log;
   meta["controller_yaml"] = YAML::Dump(params_to_yaml(config.controller));
-  control::save_weights(path, ptrs, meta.dump());
+  // The weights file is the commit mark of the set: the old one goes first, the new one is
+  // written last, so a weights file next to its .log.json and .weights.csv always belongs to
+  // them, and a training killed before the end leaves no weights file a run would accept.
+  remove_old_weights(path);
   write_file_atomically(path.string() + ".log.json", result.log.dump(2) + "\n");
   write_file_atomically(path.string() + ".weights.csv", result.weights_csv);
+  control::save_weights(path, ptrs, meta.dump());
 }
 
 }  // namespace neurohex::experiment

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 
 #include "neurohex/core/atomic_file.hpp"
@@ -63,6 +64,16 @@ ResultRow read_row(const fs::path& run) {
 }
 }  // namespace
 
+std::optional<ResultRow> read_complete_run(const fs::path& run_dir) {
+  try {
+    return read_row(run_dir);
+  } catch (const InputError&) {  // missing or not JSON: a run that did not finish writing
+    return std::nullopt;
+  } catch (const json::exception&) {  // JSON, but not a point.json (missing or mistyped key)
+    return std::nullopt;
+  }
+}
+
 std::vector<ResultRow> collect_rows(const fs::path& dir) {
   std::vector<ResultRow> rows;
   const fs::path runs = dir / "runs";
@@ -71,10 +82,8 @@ std::vector<ResultRow> collect_rows(const fs::path& dir) {
   }
   for (const auto& entry : fs::directory_iterator(runs)) {
     const auto name = entry.path().filename().string();
-    if (name.empty() || name.front() == '.') continue;
-    if (!fs::exists(entry.path() / "summary.json") || !fs::exists(entry.path() / "point.json"))
-      continue;
-    rows.push_back(read_row(entry.path()));
+    if (name.empty() || name.front() == '.') continue;  // temporary and crashed runs
+    if (auto row = read_complete_run(entry.path())) rows.push_back(std::move(*row));
   }
   return rows;
 }

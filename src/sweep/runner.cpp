@@ -2,11 +2,13 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
+#include <cstring>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -25,6 +27,7 @@ namespace {
 constexpr int kExitOk = 0;
 constexpr int kExitFailedRun = 1;
 constexpr int kExitBadInput = 2;
+constexpr int kExitSpawnFailed = 127;  ///< the child's exit code when exec failed (as a shell's)
 constexpr const char* kPointConfig = "sweep_point_config.yaml";
 constexpr const char* kLogFile = "log.txt";
 
@@ -56,23 +59,45 @@ nlohmann::json point_json(const SweepSpec& spec, const RunPoint& point) {
           {"parameters", params}};
 }
 
+/// The child's half of spawn_run, between fork and exec: async-signal-safe calls only. On
+/// failure it sends errno through report_fd and exits.
+[[noreturn]] void exec_child(const char* exe, char* const* argv, const char* log, int report_fd,
+                             pid_t sweep) {
+  // A run dies with its sweep: a sweep killed with SIGKILL must leave no run writing on.
+  const bool ok = ::prctl(PR_SET_PDEATHSIG, SIGKILL) == 0 && ::getppid() == sweep;
+  const int in = ok ? ::open("/dev/null", O_RDONLY | O_CLOEXEC) : -1;
+  const int out = in >= 0 ? ::open(log, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644) : -1;
+  if (out >= 0 && ::dup2(in, STDIN_FILENO) >= 0 && ::dup2(out, STDOUT_FILENO) >= 0 &&
+      ::dup2(out, STDERR_FILENO) >= 0) {
+    ::execve(exe, argv, environ);
+  }
+  const int err = ok ? errno : ESRCH;
+  [[maybe_unused]] const ssize_t sent = ::write(report_fd, &err, sizeof err);
+  ::_exit(kExitSpawnFailed);
+}
+
+/// Starts `exe args` with stdin from /dev/null and stdout + stderr into log. Throws InputError
+/// when it cannot be started (the child reports exec's errno through a close-on-exec pipe).
 pid_t spawn_run(const fs::path& exe, const std::vector<std::string>& args, const fs::path& log) {
   std::vector<std::string> argv_text = {exe.string()};
   argv_text.insert(argv_text.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : argv_text) argv.push_back(a.data());
   argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) {
-    throw InputError(fmt::format("cannot start {}: {}", exe.string(), std::strerror(rc)));
+  int report[2];
+  if (::pipe2(report, O_CLOEXEC) != 0)
+    throw NumericalError(fmt::format("pipe failed: {}", std::strerror(errno)));
+  const pid_t sweep = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid == 0) exec_child(exe.c_str(), argv.data(), log.c_str(), report[1], sweep);
+  ::close(report[1]);
+  int err = 0;
+  const ssize_t got = pid < 0 ? 0 : ::read(report[0], &err, sizeof err);
+  ::close(report[0]);
+  if (pid < 0) throw NumericalError(fmt::format("fork failed: {}", std::strerror(errno)));
+  if (got == static_cast<ssize_t>(sizeof err)) {
+    ::waitpid(pid, nullptr, 0);
+    throw InputError(fmt::format("cannot start {}: {}", exe.string(), std::strerror(err)));
   }
   return pid;
 }
@@ -88,14 +113,21 @@ std::string last_lines(const fs::path& log) {
   return text.substr(cut);
 }
 
+/// Removes the `.tmp-*` folders of interrupted sweeps; best effort (a folder that cannot be
+/// removed now is never read and is tried again next time).
 void remove_stale_temporaries(const fs::path& runs) {
-  for (const auto& entry : fs::directory_iterator(runs)) {
-    if (entry.path().filename().string().rfind(".tmp-", 0) == 0) fs::remove_all(entry.path());
+  std::error_code ec;
+  for (fs::directory_iterator it(runs, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->path().filename().string().rfind(".tmp-", 0) != 0) continue;
+    std::error_code ignored;
+    fs::remove_all(it->path(), ignored);
   }
 }
 
+/// A point is done only when its folder holds a complete run (both JSON files parse).
 bool finished(const fs::path& runs, const RunPoint& p) {
-  return fs::exists(runs / p.id / "summary.json");
+  const auto row = read_complete_run(runs / p.id);
+  return row && row->id == p.id;
 }
 
 class Pool {
@@ -136,7 +168,7 @@ class Pool {
  private:
   int settle(const Running& r, int code) {
     const bool result = code == kExitOk || code == kExitFailedRun;
-    if (result && fs::exists(r.tmp / "summary.json")) {
+    if (result && read_complete_run(r.tmp)) {
       fs::remove_all(runs_ / r.point.id);
       fs::rename(r.tmp, runs_ / r.point.id);
       return code;

@@ -84,6 +84,29 @@ TEST_F(SweepRunner, ResumeSkipsFinishedPointsAndCleansTemporaries) {
   EXPECT_EQ(collect_rows(root / "b").size(), 4u);
 }
 
+TEST_F(SweepRunner, HalfWrittenPointsAreNotCountedAndRunAgain) {
+  const auto s = spec("[1, 2]");
+  const auto grid = expand_grid(s);
+  run_sweep(s, grid, options("h", 1));
+  const fs::path runs = root / "h" / "runs";
+  const std::string summary = read_text_file(runs / grid[0].id / "summary.json");
+  std::ofstream(runs / grid[0].id / "summary.json") << summary.substr(0, summary.size() / 2);
+  fs::remove(runs / grid[1].id / "point.json");
+  EXPECT_EQ(collect_rows(root / "h").size(), 2u);  // the two complete points only
+  EXPECT_FALSE(read_complete_run(runs / grid[0].id));
+  const auto again = run_sweep(s, grid, options("h", 2));
+  EXPECT_EQ(again.skipped, 2u);
+  EXPECT_EQ(again.ran, 2u);
+  EXPECT_EQ(collect_rows(root / "h").size(), 4u);
+}
+
+TEST_F(SweepRunner, AProgramThatCannotBeStartedIsBadInput) {
+  const auto s = spec("[1]");
+  auto o = options("e", 1);
+  o.executable = root / "no_such_program";
+  EXPECT_THROW(run_sweep(s, expand_grid(s), o), InputError);
+}
+
 TEST_F(SweepRunner, ShardsMergeToTheSameTableAsOneSweep) {
   const auto s = spec("[1, 2, 3]");
   const auto grid = expand_grid(s);

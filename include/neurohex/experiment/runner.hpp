@@ -82,6 +82,8 @@ RunResult run_scenario(const RunConfig& config, const RunOptions& options = {});
 std::unique_ptr<Agent> make_agent(const RunConfig& config);
 
 /// Writes config.yaml, series.csv and summary.json (each atomically) into `dir` (created).
+/// summary.json is the set's commit mark: an old one is removed first and the new one written
+/// last, so a folder holds a summary.json only when its three files are one complete run.
 void write_run_outputs(const std::filesystem::path& dir, const RunConfig& config,
                        const RunResult& result);
 

@@ -30,12 +30,12 @@ std::span<const std::pair<TrainProtocol, std::string_view>> enum_names(TrainProt
 
 struct TrainConfig {
   TrainProtocol protocol = TrainProtocol::Gated;
-  long steps_per_gait = 2500;   ///< SPEC §3.4
-  long eval_steps = 500;        ///< issue 5
+  long steps_per_gait = 2500;  ///< SPEC §3.4
+  long eval_steps = 500;       ///< issue 5
   /// After a gait change, walk this long without learning or scoring: the foot-load pattern
   /// settles only ~300–500 steps after a change (measured; the heading keeper re-steers).
   long transition_steps = 500;
-  long weight_log_every = 10;   ///< Fig. 4 sampling of R1's readout weights (steps)
+  long weight_log_every = 10;  ///< Fig. 4 sampling of R1's readout weights (steps)
   long long seed = 1;
   sim::WorldParams world;  ///< flat ground
   control::ControllerParams controller;
@@ -58,8 +58,10 @@ struct TrainResult {
 /// Runs the protocol. Throws InputError for a bad config, NumericalError on an instability.
 TrainResult train_forward_models(const TrainConfig& config, bool progress);
 
-/// Writes the weights to `path` (atomically) and the log next to it:
-/// `<path>.log.json` and `<path>.weights.csv`.
+/// Writes the weights to `path` and the log next to it (`<path>.log.json`,
+/// `<path>.weights.csv`), each atomically. Crash-safe as a set: an old `path` is removed first
+/// and the new one written last, so `path` exists only when the three files are complete and
+/// belong together; a process killed in between leaves no weights file.
 void write_training_outputs(const std::filesystem::path& path, const TrainConfig& config,
                             const TrainResult& result);
 

@@ -6,7 +6,11 @@
 ///   after the run ended with exit code 0 (success) or 1 (a failed experiment: still a result);
 ///   an interrupted or crashed run leaves nothing that counts as finished, and its temporary
 ///   folder is removed when the sweep resumes;
-/// - finished points (their folder exists with summary.json) are skipped;
+/// - finished points are skipped: their folder `DIR/runs/<id>/` exists and holds a point.json
+///   and a summary.json that both parse (read_complete_run); anything else is run again;
+/// - each run is started with PR_SET_PDEATHSIG = SIGKILL, so when the sweep itself is killed
+///   (even with SIGKILL) its runs die with it instead of writing on into folders the resumed
+///   sweep removes;
 /// - `DIR/results.csv` (one row per finished point: id, seed, parameters, summary metrics) is
 ///   rewritten atomically after every finished point.
 /// A run that exits with 2 (bad input) stops the sweep with that message.
