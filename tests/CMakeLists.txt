@@ -12,7 +12,8 @@ function(neurohex_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()
 
-foreach(layer core reservoir cpg sim render control experiment sweep integration fuzz_regressions)
+foreach(layer core reservoir cpg sim render control experiment sweep integration fuzz_regressions
+        bad_inputs)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt")
     add_subdirectory(${layer})
   endif()

@@ -106,6 +106,7 @@ void run_eval(const EvalOptions& o) {
 }
 
 void run_predict(const PredictOptions& o) {
+  if (!o.out.empty()) require_writable(o.out);
   auto model = reservoir::load_model(o.model);
   if (model.inputs() != 1) {
     throw InputError(

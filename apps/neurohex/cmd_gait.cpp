@@ -44,7 +44,13 @@ double resolve_mi(const GaitOptions& o) {
 
 cpg::CpgParams load_cpg_params(const std::string& config) {
   cpg::CpgParams params;
-  if (!config.empty()) load_params(load_yaml_file(config)["cpg"], config + ": cpg", params);
+  if (!config.empty()) {
+    const YAML::Node root = load_yaml_file(config);
+    if (!root.IsMap()) {
+      throw InputError(config + ": must be a mapping of key: value with a 'cpg' section");
+    }
+    load_params(root["cpg"], config + ": cpg", params);
+  }
   params.validate("cpg");
   return params;
 }

@@ -33,6 +33,16 @@ std::filesystem::path self_executable() {
   return exe;
 }
 
+/// Creates the output folder, or says why it cannot be (a file in the way, no permission).
+void make_output_folder(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    throw InputError(fmt::format("--out {}: cannot create the folder: {}", dir.string(),
+                                 ec ? ec.message() : "a file of that name is in the way"));
+  }
+}
+
 void print_grid(const std::vector<sweep::RunPoint>& points, const sweep::SweepSpec& spec) {
   for (const auto& p : points) {
     std::string values;
@@ -54,6 +64,7 @@ void run(const SweepArgs& a) {
     print_grid(points, spec);
     return;
   }
+  make_output_folder(a.out);
   sweep::RunnerOptions options{self_executable(), a.out, a.jobs, ::isatty(STDERR_FILENO) != 0};
   const auto outcome = sweep::run_sweep(spec, points, options);
   fmt::print(
@@ -65,6 +76,7 @@ void run(const SweepArgs& a) {
 
 void merge(const SweepArgs& a) {
   std::vector<std::filesystem::path> dirs(a.merge_dirs.begin(), a.merge_dirs.end());
+  make_output_folder(a.merge_out);
   const auto rows = sweep::write_results(dirs, a.merge_out);
   fmt::print("sweep merge: {} rows from {} folder(s) into {}/results.csv\n", rows, dirs.size(),
              a.merge_out);

@@ -2,7 +2,10 @@
 /// blow-up, 2 bad input (see docs/cli.md).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <exception>
+#include <string>
+#include <vector>
 
 #include "command.hpp"
 #include "neurohex/core/error.hpp"
@@ -16,7 +19,43 @@ std::vector<CommandFactory>& command_factories() {
 
 namespace {
 int g_exit_code = kExitOk;
+
+std::vector<CLI::App*> subcommands(CLI::App& parent) {
+  return parent.get_subcommands([](CLI::App*) { return true; });
 }
+
+std::string command_names(CLI::App& parent) {
+  std::string names;
+  for (const CLI::App* sub : subcommands(parent)) {
+    if (!names.empty()) names += ", ";
+    names += sub->get_name();
+  }
+  return names;
+}
+
+/// The leading words of argv must name commands, and a command that needs a sub-command must
+/// get one (CLI11 alone says only "A subcommand is required", for `neurohex fly` too).
+void check_command_names(CLI::App& app, int argc, const char* const* argv) {
+  CLI::App* level = &app;
+  std::string path = "neurohex";
+  int i = 1;
+  for (; i < argc && argv[i][0] != '-' && !subcommands(*level).empty(); ++i) {
+    const auto subs = subcommands(*level);
+    const auto it = std::find_if(subs.begin(), subs.end(),
+                                 [&](const CLI::App* sub) { return sub->get_name() == argv[i]; });
+    if (it == subs.end()) {
+      throw InputError(
+          fmt::format("{} {}: unknown command; valid: {}", path, argv[i], command_names(*level)));
+    }
+    path += " " + (*it)->get_name();
+    level = *it;
+  }
+  if (i == argc && level->get_require_subcommand_min() > 0) {
+    throw InputError(fmt::format("{}: give a command: {}", path, command_names(*level)));
+  }
+}
+}  // namespace
+
 void set_exit_code(int code) { g_exit_code = code; }
 int exit_code() { return g_exit_code; }
 
@@ -30,6 +69,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "neurohex 0.1.0");
   for (const auto& factory : cli::command_factories()) factory(app);
   try {
+    cli::check_command_names(app, argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);

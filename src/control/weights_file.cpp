@@ -30,13 +30,17 @@ json parse_document(std::string_view text, std::string_view source) {
   try {
     doc = json::parse(text);
   } catch (const json::exception& e) {  // parse_error, or out_of_range for a number like 1e999
-    fail(source, fmt::format("not valid JSON (truncated or corrupt?): {}", e.what()));
+    fail(source, fmt::format("not valid JSON (truncated or corrupt?): {}", untagged(e.what())));
   }
   if (!doc.is_object()) fail(source, "must be a JSON object");
   return doc;
 }
 
 void check_header(const json& doc, std::string_view source) {
+  if (doc.contains("format") && !doc["format"].is_string()) {
+    fail(source, fmt::format("key 'format' must be text (\"{}\"), not {}", kWeightsFormat,
+                             printable(doc["format"].dump())));
+  }
   const auto format = doc.value("format", std::string());
   if (format == reservoir::kModelFormat) {
     fail(source,
@@ -114,7 +118,7 @@ LegNetworks weights_from_json(std::string_view text, std::string_view source) {
     check_header(doc, source);
     return load_all(doc["legs"], source, std::make_index_sequence<kLegCount>{});
   } catch (const json::exception& e) {  // e.g. a "format" that is not text
-    fail(source, fmt::format("malformed weights file: {}", e.what()));
+    fail(source, fmt::format("malformed weights file: {}", untagged(e.what())));
   }
 }
 

@@ -44,7 +44,7 @@ YAML::Node parse_yaml(std::string_view text, std::string_view source) {
     return YAML::Load(std::string(text));
   } catch (const YAML::ParserException& e) {
     throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", source, e.mark.line + 1,
-                                 e.mark.column + 1, e.msg));
+                                 e.mark.column + 1, printable(e.msg)));
   }
 }
 

@@ -25,11 +25,11 @@ double parse_value(std::string_view field, std::string_view source, std::size_t 
   const char* end = field.data() + field.size();
   const auto [ptr, ec] = std::from_chars(field.data(), end, value);
   if (ec != std::errc() || ptr != end) {
-    throw InputError(fmt::format("{}:{}: not a number: '{}'", source, line_no, field));
+    throw InputError(fmt::format("{}:{}: not a number: '{}'", source, line_no, printable(field)));
   }
   if (!std::isfinite(value)) {
     throw InputError(fmt::format("{}:{}: value '{}' is not finite (NaN or Inf are not allowed)",
-                                 source, line_no, field));
+                                 source, line_no, printable(field)));
   }
   return value;
 }

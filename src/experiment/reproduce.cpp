@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "neurohex/control/weights_file.hpp"
 #include "neurohex/core/atomic_file.hpp"
 #include "neurohex/core/error.hpp"
 #include "neurohex/core/series_io.hpp"
@@ -109,11 +110,23 @@ void figure(Report& r, const std::string& name, const std::string& script, const
   }
 }
 
+/// The training log `neurohex train` wrote next to the weights (empty when there is none).
+nlohmann::json read_train_log(const fs::path& log) {
+  if (!fs::exists(log)) return {};
+  try {
+    return nlohmann::json::parse(read_text_file(log));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(
+        fmt::format("{}: not valid JSON (the training log of the weights; remake both "
+                    "with 'neurohex train'): {}",
+                    log.string(), untagged(e.what())));
+  }
+}
+
 void train_or_load(Report& r) {
   if (!r.o.weights.empty()) {
     r.weights = r.o.weights;
-    const fs::path log = r.weights + ".log.json";
-    if (fs::exists(log)) r.train_log = nlohmann::json::parse(read_text_file(log));
+    r.train_log = read_train_log(r.weights + ".log.json");
     progress_line(r.o.progress, "using the weights " + r.weights);
     return;
   }
@@ -577,6 +590,10 @@ ReproduceOutcome reproduce(const ReproduceOptions& options) {
         fmt::format("--weights {}: not found (make it with 'neurohex train --out {}', "
                     "or leave --weights out to train)",
                     options.weights, options.weights));
+  if (!options.weights.empty()) {  // a corrupt or mismatched file fails now, not minutes later
+    (void)control::load_weights(options.weights);
+    (void)read_train_log(options.weights + ".log.json");
+  }
   std::error_code ec;
   fs::create_directories(options.out, ec);
   if (ec)

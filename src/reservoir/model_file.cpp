@@ -272,13 +272,13 @@ Esn model_from_json(std::string_view text, std::string_view source) {
   try {
     doc = json::parse(text);
   } catch (const json::exception& e) {  // parse_error, and out_of_range for number overflow
-    throw InputError(
-        fmt::format("{}: not a valid JSON model (truncated or corrupted): {}", source, e.what()));
+    throw InputError(fmt::format("{}: not a valid JSON model (truncated or corrupted): {}", source,
+                                 untagged(e.what())));
   }
   try {
     return esn_from_document(doc, source);
   } catch (const json::exception& e) {
-    throw InputError(fmt::format("{}: malformed model: {}", source, e.what()));
+    throw InputError(fmt::format("{}: malformed model: {}", source, untagged(e.what())));
   }
 }
 

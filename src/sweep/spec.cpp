@@ -29,7 +29,7 @@ T scalar(const YAML::Node& node, const std::string& source, const std::string& k
   try {
     return node.as<T>();
   } catch (const YAML::Exception&) {
-    fail(source, key, fmt::format("must be {}, got '{}'", kind, node.Scalar()));
+    fail(source, key, fmt::format("must be {}, got '{}'", kind, printable(node.Scalar())));
   }
 }
 
@@ -186,7 +186,8 @@ SweepSpec parse_spec(const std::string& text, const std::string& source,
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw InputError(fmt::format("{}:{}: YAML syntax error: {}", source, e.mark.line + 1, e.msg));
+    throw InputError(
+        fmt::format("{}:{}: YAML syntax error: {}", source, e.mark.line + 1, printable(e.msg)));
   }
   if (!root.IsMap()) throw InputError(source + ": a sweep file must be a mapping");
   check_keys(root, source);

@@ -120,7 +120,7 @@ class Reader {
     try {
       return child.as<T>();
     } catch (const YAML::Exception&) {
-      fail(where_, key, "cannot read '" + child.Scalar() + "' as " + type_name<T>());
+      fail(where_, key, "cannot read '" + printable(child.Scalar()) + "' as " + type_name<T>());
     }
   }
 

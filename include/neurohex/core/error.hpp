@@ -2,8 +2,10 @@
 /// @file error.hpp
 /// The project's error types and the CLI exit codes they map to (docs/cli.md):
 ///   0 success, 1 a failed experiment or a numerical blow-up, 2 bad input.
+#include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace neurohex {
 
@@ -24,5 +26,40 @@ class NumericalError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// The longest piece of a user's file quoted in a message; the rest is cut off with "…".
+inline constexpr std::size_t kMaxQuotedChars = 60;
+
+/// `text` fit to quote in a message: every byte outside printable ASCII becomes \xNN and the
+/// text is cut after kMaxQuotedChars characters, so binary garbage never reaches the terminal.
+inline std::string printable(std::string_view text) {
+  constexpr unsigned char kFirstPrintable = 0x20;
+  constexpr unsigned char kDelete = 0x7f;
+  constexpr std::string_view kHex = "0123456789abcdef";
+  constexpr unsigned kNibbleBits = 4;
+  constexpr unsigned kNibbleMask = 0xf;
+  std::string out;
+  for (const char c : text) {
+    if (out.size() >= kMaxQuotedChars) return out + "…";
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= kFirstPrintable && byte < kDelete) {
+      out += c;
+    } else {
+      out += "\\x";
+      out += kHex[byte >> kNibbleBits];
+      out += kHex[byte & kNibbleMask];
+    }
+  }
+  return out;
+}
+
+/// A library exception's text without its leading "[tag] " (nlohmann-json's
+/// "[json.exception.parse_error.101] "): what is left says where and why the parse stopped.
+inline std::string_view untagged(std::string_view what) {
+  constexpr std::string_view kTagEnd = "] ";
+  if (what.empty() || what.front() != '[') return what;
+  const auto end = what.find(kTagEnd);
+  return end == std::string_view::npos ? what : what.substr(end + kTagEnd.size());
+}
 
 }  // namespace neurohex

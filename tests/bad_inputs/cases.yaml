@@ -1,0 +1,805 @@
+# Bad inputs to the `neurohex` CLI and what they must get (issue 8).
+#
+# Each case runs `neurohex ARGV` in a fresh, empty folder (so file names are relative) after
+# its `setup` steps, and must exit with `exit` (2 = bad input; never 1, never a signal), write
+# nothing to stdout and have `stderr` as a substring of its standard error.
+# tests/bad_inputs/test_bad_inputs.cpp runs them all; scripts/bad-inputs-doc prints
+# docs/bad-inputs.md from them (the test checks that the doc names every id).
+#
+# setup steps (in order, names relative to the case's folder):
+#   {write: NAME, text: TEXT}                   a text file
+#   {write: NAME, hex: "00ff..."}               a file of raw bytes
+#   {mkdir: NAME}                               a folder
+#   {weights: NAME}                             a valid weights file (neurohex train, 1 step per
+#                                               gait; made once per build and copied)
+#   {neurohex: [ARGS...]}                       run neurohex ARGS (must exit 0)
+#   {truncate: NAME, from: SRC, bytes: N}       the first N bytes of SRC
+#   {json_set: NAME, from: SRC, pointer: /a/0, value: JSON}
+#                                               SRC with the JSON value at the pointer replaced
+#   {json_remove: NAME, from: SRC, pointer: /a} SRC without the member at the pointer
+# In argv and setup, {data} is the folder of the AMOS-II recordings (shared/data/amos2-...).
+cases:
+  # ---- the command line itself ------------------------------------------------------------
+  - id: no-subcommand
+    about: no sub-command at all
+    argv: []
+    exit: 2
+    stderr: "neurohex: give a command: fm, gait, limits, reproduce, run, sweep, train"
+  - id: unknown-subcommand
+    about: a sub-command that does not exist
+    argv: [fly]
+    exit: 2
+    stderr: "neurohex fly: unknown command; valid: "
+
+  # ---- run: options -----------------------------------------------------------------------
+  - id: run-unknown-option
+    about: an option run does not have
+    argv: [run, --frobnicate, --no-adaptation]
+    exit: 2
+    stderr: "--frobnicate"
+  - id: run-unknown-scenario
+    about: a scenario that does not exist
+    argv: [run, --scenario, moon, --no-adaptation, --steps, "2", --out, out]
+    exit: 2
+    stderr: "moon"
+  - id: run-unknown-gait
+    about: a gait that does not exist
+    argv: [run, --gait, gallop, --no-adaptation, --steps, "2", --out, out]
+    exit: 2
+    stderr: "gallop"
+  - id: run-steps-zero
+    about: "--steps below its range [1, 10^7]"
+    argv: [run, --no-adaptation, --steps, "0", --out, out]
+    exit: 2
+    stderr: "--steps"
+  - id: run-steps-not-a-number
+    about: "--steps that is not an integer"
+    argv: [run, --no-adaptation, --steps, ten, --out, out]
+    exit: 2
+    stderr: "--steps"
+  - id: run-seed-negative
+    about: "--seed below 0"
+    argv: [run, --no-adaptation, --steps, "2", --seed, "-1", --out, out]
+    exit: 2
+    stderr: "--seed"
+  - id: run-gap-width-range
+    about: "--gap-width outside [0, 1] m"
+    argv: [run, --scenario, gap, --no-adaptation, --steps, "2", --gap-width, "2", --out, out]
+    exit: 2
+    stderr: "--gap-width"
+  - id: run-gap-width-nan
+    about: "--gap-width nan"
+    argv: [run, --scenario, gap, --no-adaptation, --steps, "2", --gap-width, nan, --out, out]
+    exit: 2
+    stderr: "gap-width"
+  - id: run-obstacle-height-zero
+    about: "--obstacle-height outside (0, 0.5] m"
+    argv: [run, --scenario, obstacle, --no-adaptation, --steps, "2", --obstacle-height, "0",
+           --out, out]
+    exit: 2
+    stderr: "--obstacle-height"
+  - id: run-stairs-steps-range
+    about: "--stairs-steps outside 1…20"
+    argv: [run, --scenario, stairs, --no-adaptation, --steps, "2", --stairs-steps, "50",
+           --out, out]
+    exit: 2
+    stderr: "--stairs-steps"
+  - id: run-relief-negative
+    about: "--relief outside [0, 0.2] m"
+    argv: [run, --scenario, uneven, --no-adaptation, --steps, "2", --relief, "-0.1", --out, out]
+    exit: 2
+    stderr: "--relief"
+  - id: run-unknown-ablation
+    about: "--ablate with a name that is not an ablation"
+    argv: [run, --ablate, legs, --forward-model, template, --steps, "2", --out, out]
+    exit: 2
+    stderr: "valid: reflexes, backbone"
+  - id: run-unknown-forward-model
+    about: "--forward-model that does not exist"
+    argv: [run, --forward-model, lstm, --steps, "2", --out, out]
+    exit: 2
+    stderr: "valid: reservoir, template"
+  - id: run-snapshot-malformed
+    about: "--snapshot without STEP:FILE.png"
+    argv: [run, --no-adaptation, --steps, "2", --snapshot, picture.png, --out, out]
+    exit: 2
+    stderr: "--snapshot"
+  - id: run-snapshot-after-end
+    about: "--snapshot of a step after the last one"
+    argv: [run, --no-adaptation, --steps, "2", --snapshot, "100:x.png", --out, out]
+    exit: 2
+    stderr: "after the last step 2"
+  - id: run-unknown-view
+    about: "--view that is not a camera preset"
+    argv: [run, --no-adaptation, --steps, "2", --view, sky, --snapshot, "1:x.png", --out, out]
+    exit: 2
+    stderr: "sky"
+  - id: run-out-under-a-file
+    about: "--out inside a regular file"
+    setup:
+      - {write: file.txt, text: "not a folder\n"}
+    argv: [run, --no-adaptation, --steps, "2", --out, file.txt/run]
+    exit: 2
+    stderr: "--out file.txt/run"
+  - id: run-video-unwritable
+    about: "--video in a folder that does not exist"
+    argv: [run, --no-adaptation, --steps, "2", --video, nodir/run.mp4, --out, out]
+    exit: 2
+    stderr: "nodir/run.mp4"
+
+  # ---- run: weights -----------------------------------------------------------------------
+  - id: run-adaptive-no-weights
+    about: the adaptive controller without --weights
+    argv: [run, --scenario, gap, --steps, "2", --out, out]
+    exit: 2
+    stderr: "neurohex train --out"
+  - id: run-weights-missing
+    about: "--weights names no file"
+    argv: [run, --scenario, gap, --weights, nope.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "nope.json not found"
+  - id: run-weights-directory
+    about: "--weights names a folder"
+    setup:
+      - {mkdir: wdir}
+    argv: [run, --scenario, gap, --weights, wdir, --steps, "2", --out, out]
+    exit: 2
+    stderr: "wdir: is a folder"
+  - id: run-weights-truncated
+    about: a weights file cut off after 1000 bytes
+    setup:
+      - {weights: W.json}
+      - {truncate: T.json, from: W.json, bytes: 1000}
+    argv: [run, --scenario, gap, --weights, T.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "T.json: not valid JSON"
+  - id: run-weights-empty
+    about: an empty weights file
+    setup:
+      - {write: E.json, text: ""}
+    argv: [run, --scenario, gap, --weights, E.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "E.json: not valid JSON"
+  - id: run-weights-not-json
+    about: a weights file that is plain text
+    setup:
+      - {write: W.json, text: "these are my weights\n"}
+    argv: [run, --scenario, gap, --weights, W.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "W.json: not valid JSON"
+  - id: run-weights-json-array
+    about: a weights file that is a JSON list
+    setup:
+      - {write: W.json, text: "[1, 2, 3]\n"}
+    argv: [run, --scenario, gap, --weights, W.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "W.json: must be a JSON object"
+  - id: run-weights-number-overflow
+    about: "a number too large for a double (1e999)"
+    setup:
+      - {write: W.json, text: "{\"format\": \"neurohex-forward-models\", \"version\": 1e999}\n"}
+    argv: [run, --scenario, gap, --weights, W.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "W.json: not valid JSON"
+  - id: run-weights-format-not-text
+    about: "a weights header whose format is a number"
+    setup:
+      - {write: W.json, text: "{\"format\": 1}\n"}
+    argv: [run, --scenario, gap, --weights, W.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "W.json: key 'format' must be text"
+  - id: run-weights-is-a-model
+    about: a single reservoir model (fm eval --save) given as weights
+    setup:
+      - {neurohex: [fm, eval, --input, "{data}/InputData_4000.txt", --target,
+                    "{data}/TargetData_4000.txt", --save, M.json]}
+    argv: [run, --scenario, gap, --weights, M.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "make weights with 'neurohex train --out FILE'"
+  - id: run-weights-wrong-version
+    about: a weights file of version 99
+    setup:
+      - {weights: W.json}
+      - {json_set: V.json, from: W.json, pointer: /version, value: "99"}
+    argv: [run, --scenario, gap, --weights, V.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "V.json: unsupported version 99"
+  - id: run-weights-gait-count
+    about: weights trained for two gaits instead of three
+    setup:
+      - {weights: W.json}
+      - {json_set: G.json, from: W.json, pointer: /gaits, value: "[\"wave\", \"tetrapod\"]"}
+    argv: [run, --scenario, gap, --weights, G.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "do not match the trained gaits"
+  - id: run-weights-missing-leg
+    about: weights without leg L3
+    setup:
+      - {weights: W.json}
+      - {json_remove: L.json, from: W.json, pointer: /legs/L3}
+    argv: [run, --scenario, gap, --weights, L.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "missing leg 'L3'"
+  - id: run-weights-reservoir-shape
+    about: "leg R1 says 20 neurons, its matrices have 30"
+    setup:
+      - {weights: W.json}
+      - {json_set: S.json, from: W.json, pointer: /legs/R1/params/reservoir/size, value: "20"}
+    argv: [run, --scenario, gap, --weights, S.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "legs.R1: weights.weights: has 30 rows, expected 20"
+  - id: run-weights-output-count
+    about: "leg R2 with 2 outputs instead of one per trained gait"
+    setup:
+      - {weights: W.json}
+      - {json_set: O.json, from: W.json, pointer: /legs/R2/outputs, value: "2"}
+    argv: [run, --scenario, gap, --weights, O.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "legs.R2"
+  - id: run-weights-not-finite
+    about: "a weight that is the text \"nan\" instead of a number"
+    setup:
+      - {weights: W.json}
+      - {json_set: N.json, from: W.json, pointer: /legs/L1/weights/gain/0, value: "\"nan\""}
+    argv: [run, --scenario, gap, --weights, N.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "weights.gain[0]: must be a finite number"
+  - id: run-gait-without-output
+    about: "tripod (no trained output) with the reservoir forward model"
+    setup:
+      - {weights: W.json}
+    argv: [run, --scenario, flat, --gait, tripod, --weights, W.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "gait 'tripod' has no trained forward-model output"
+
+  # ---- run: YAML config -------------------------------------------------------------------
+  - id: config-missing
+    about: "--config names no file"
+    argv: [run, --no-adaptation, --steps, "2", --config, nope.yaml, --out, out]
+    exit: 2
+    stderr: "nope.yaml: file not found"
+  - id: config-directory
+    about: "--config names a folder"
+    setup:
+      - {mkdir: conf}
+    argv: [run, --no-adaptation, --steps, "2", --config, conf, --out, out]
+    exit: 2
+    stderr: "conf: is a folder, expected a file"
+  - id: config-empty
+    about: an empty config file
+    setup:
+      - {write: c.yaml, text: ""}
+    argv: [run, --no-adaptation, --steps, "2", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "c.yaml: must be a mapping"
+  - id: config-binary
+    about: binary garbage as config
+    setup:
+      - {write: c.yaml, hex: "00fffe0122bad0c0ffee5c9b0a"}
+    argv: [run, --no-adaptation, --steps, "2", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "c.yaml:1:3: YAML syntax error: unknown escape character: \\x"
+  - id: config-syntax-error
+    about: an unclosed YAML list
+    setup:
+      - {write: c.yaml, text: "world: [1, 2\n"}
+    argv: [run, --no-adaptation, --steps, "2", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "c.yaml:2:1: YAML syntax error"
+  - id: config-unknown-key
+    about: a key the agent section does not have
+    setup:
+      - {write: c.yaml, text: "agent:\n  nonsense: 1\n"}
+    argv: [run, --no-adaptation, --steps, "2", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "c.yaml.agent: unknown key 'nonsense'; valid keys:"
+  - id: config-misspelt-top-key
+    about: a misspelt top-level key
+    setup:
+      - {write: c.yaml, text: "sceanrio: gap\n"}
+    argv: [run, --no-adaptation, --steps, "2", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "unknown key 'sceanrio'"
+  - id: config-wrong-type
+    about: "steps: many"
+    setup:
+      - {write: c.yaml, text: "steps: many\n"}
+    argv: [run, --no-adaptation, --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "key 'steps' cannot read 'many' as an integer"
+  - id: config-section-not-mapping
+    about: "world: 3"
+    setup:
+      - {write: c.yaml, text: "world: 3\n"}
+    argv: [run, --no-adaptation, --steps, "2", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "key 'world' must be a mapping"
+  - id: config-list-as-key
+    about: a YAML key that is a list
+    setup:
+      - {write: c.yaml, text: "? [a, b]\n: 1\n"}
+    argv: [run, --no-adaptation, --steps, "2", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "c.yaml:1:3: a key must be plain text"
+  - id: config-out-of-range
+    about: "contact_threshold: 1.5 (allowed: (0, 1))"
+    setup:
+      - {write: c.yaml, text: "contact_threshold: 1.5\n"}
+    argv: [run, --no-adaptation, --steps, "2", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "contact_threshold"
+  - id: config-nan
+    about: "a NaN gap width in the config"
+    setup:
+      - {write: c.yaml, text: "world:\n  terrain:\n    gap_width_m: .nan\n"}
+    argv: [run, --scenario, gap, --no-adaptation, --steps, "2", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "gap_width_m"
+  - id: config-unknown-enum
+    about: "a scenario name in the config that does not exist"
+    setup:
+      - {write: c.yaml, text: "scenario: moon\n"}
+    argv: [run, --no-adaptation, --steps, "2", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "moon"
+
+  # ---- train ------------------------------------------------------------------------------
+  - id: train-no-out
+    about: train without --out
+    argv: [train]
+    exit: 2
+    stderr: "--out is required"
+  - id: train-steps-zero
+    about: "--steps-per-gait 0 (allowed: 1…10^7)"
+    argv: [train, --out, W.json, --steps-per-gait, "0"]
+    exit: 2
+    stderr: "--steps-per-gait"
+  - id: train-unknown-protocol
+    about: "--protocol that does not exist"
+    argv: [train, --out, W.json, --protocol, magic]
+    exit: 2
+    stderr: "valid: gated, paper"
+  - id: train-out-no-folder
+    about: "--out in a folder that does not exist"
+    argv: [train, --out, nodir/W.json, --steps-per-gait, "1", --eval-steps, "1"]
+    exit: 2
+    stderr: "nodir/W.json: folder nodir does not exist"
+  - id: train-out-is-folder
+    about: "--out names a folder"
+    setup:
+      - {mkdir: W.json}
+    argv: [train, --out, W.json, --steps-per-gait, "1", --eval-steps, "1"]
+    exit: 2
+    stderr: "W.json: is a folder, expected a file"
+  - id: train-config-unknown-key
+    about: a train config with an unknown key
+    setup:
+      - {write: c.yaml, text: "world:\n  gravity: 3\n"}
+    argv: [train, --out, W.json, --config, c.yaml]
+    exit: 2
+    stderr: "unknown key 'gravity'"
+
+  # ---- fm eval / fm predict ---------------------------------------------------------------
+  - id: fm-no-subcommand
+    about: fm without eval or predict
+    argv: [fm]
+    exit: 2
+    stderr: "neurohex fm: give a command: eval, predict"
+  - id: fm-unknown-subcommand
+    about: fm with a sub-command it does not have
+    argv: [fm, train]
+    exit: 2
+    stderr: "neurohex fm train: unknown command; valid: eval, predict"
+  - id: fm-eval-input-missing
+    about: "--input names no file"
+    setup:
+      - {write: t.txt, text: "0\n1\n"}
+    argv: [fm, eval, --input, nope.txt, --target, t.txt]
+    exit: 2
+    stderr: "nope.txt: file not found"
+  - id: fm-eval-input-directory
+    about: "--input names a folder"
+    setup:
+      - {mkdir: in}
+      - {write: t.txt, text: "0\n1\n"}
+    argv: [fm, eval, --input, in, --target, t.txt]
+    exit: 2
+    stderr: "in: is a folder"
+  - id: fm-eval-non-numeric
+    about: a data file with a word on line 3
+    setup:
+      - {write: in.txt, text: "0.1\n0.2\nabc\n0.4\n"}
+      - {write: t.txt, text: "0\n1\n0\n1\n"}
+    argv: [fm, eval, --input, in.txt, --target, t.txt]
+    exit: 2
+    stderr: "in.txt:3: not a number: 'abc'"
+  - id: fm-eval-nan
+    about: a data file with NaN
+    setup:
+      - {write: in.txt, text: "0.1\nnan\n0.3\n"}
+      - {write: t.txt, text: "0\n1\n0\n"}
+    argv: [fm, eval, --input, in.txt, --target, t.txt]
+    exit: 2
+    stderr: "in.txt:2: value 'nan' is not finite"
+  - id: fm-eval-empty-file
+    about: an empty data file
+    setup:
+      - {write: in.txt, text: ""}
+      - {write: t.txt, text: "0\n1\n"}
+    argv: [fm, eval, --input, in.txt, --target, t.txt]
+    exit: 2
+    stderr: "in.txt: the file holds no values"
+  - id: fm-eval-empty-line
+    about: a data file with an empty line in the middle
+    setup:
+      - {write: in.txt, text: "0.1\n\n0.3\n"}
+      - {write: t.txt, text: "0\n1\n0\n"}
+    argv: [fm, eval, --input, in.txt, --target, t.txt]
+    exit: 2
+    stderr: "in.txt:2: empty line"
+  - id: fm-eval-binary-data
+    about: binary garbage as a data file
+    setup:
+      - {write: in.txt, hex: "7f454c460201010000ff00"}
+      - {write: t.txt, text: "0\n"}
+    argv: [fm, eval, --input, in.txt, --target, t.txt]
+    exit: 2
+    stderr: "in.txt:1: not a number: '\\x7fELF\\x02"
+  - id: fm-eval-length-mismatch
+    about: input and target of different lengths
+    setup:
+      - {write: in.txt, text: "0.1\n0.2\n0.3\n"}
+      - {write: t.txt, text: "0\n1\n"}
+    argv: [fm, eval, --input, in.txt, --target, t.txt]
+    exit: 2
+    stderr: "in.txt has 3 lines but t.txt has 2"
+  - id: fm-eval-train-fraction
+    about: "--train-fraction 1.5 (allowed: (0, 1))"
+    argv: [fm, eval, --input, "{data}/InputData_4000.txt", --target,
+           "{data}/TargetData_4000.txt", --train-fraction, "1.5"]
+    exit: 2
+    stderr: "--train-fraction"
+  - id: fm-eval-seeds-zero
+    about: "--seeds 0 (allowed: 1…100000)"
+    argv: [fm, eval, --input, "{data}/InputData_4000.txt", --target,
+           "{data}/TargetData_4000.txt", --seeds, "0"]
+    exit: 2
+    stderr: "--seeds"
+  - id: fm-eval-config-unknown-key
+    about: a reservoir config with an unknown key
+    setup:
+      - {write: esn.yaml, text: "reservoir:\n  neurons: 30\n"}
+    argv: [fm, eval, --input, "{data}/InputData_4000.txt", --target,
+           "{data}/TargetData_4000.txt", --config, esn.yaml]
+    exit: 2
+    stderr: "esn.yaml.reservoir: unknown key 'neurons'"
+  - id: fm-eval-config-out-of-range
+    about: "a reservoir of 0 neurons"
+    setup:
+      - {write: esn.yaml, text: "reservoir:\n  size: 0\n"}
+    argv: [fm, eval, --input, "{data}/InputData_4000.txt", --target,
+           "{data}/TargetData_4000.txt", --config, esn.yaml]
+    exit: 2
+    stderr: "size"
+  - id: fm-eval-save-unwritable
+    about: "--save in a folder that does not exist"
+    argv: [fm, eval, --input, "{data}/InputData_4000.txt", --target,
+           "{data}/TargetData_4000.txt", --save, nodir/m.json]
+    exit: 2
+    stderr: "nodir/m.json: folder nodir does not exist"
+  - id: fm-predict-model-missing
+    about: "--model names no file"
+    argv: [fm, predict, --model, nope.json, --input, "{data}/InputData_4000.txt"]
+    exit: 2
+    stderr: "nope.json: file not found"
+  - id: fm-predict-model-truncated
+    about: a model file cut off after 500 bytes
+    setup:
+      - {neurohex: [fm, eval, --input, "{data}/InputData_4000.txt", --target,
+                    "{data}/TargetData_4000.txt", --save, M.json]}
+      - {truncate: T.json, from: M.json, bytes: 500}
+    argv: [fm, predict, --model, T.json, --input, "{data}/InputData_4000.txt"]
+    exit: 2
+    stderr: "T.json: not a valid JSON model"
+  - id: fm-predict-model-is-weights
+    about: a weights file (neurohex train) given as a model
+    setup:
+      - {weights: W.json}
+    argv: [fm, predict, --model, W.json, --input, "{data}/InputData_4000.txt"]
+    exit: 2
+    stderr: "W.json: format: is not 'neurohex-esn'"
+  - id: fm-predict-model-wrong-version
+    about: a model file of version 7
+    setup:
+      - {neurohex: [fm, eval, --input, "{data}/InputData_4000.txt", --target,
+                    "{data}/TargetData_4000.txt", --save, M.json]}
+      - {json_set: V.json, from: M.json, pointer: /version, value: "7"}
+    argv: [fm, predict, --model, V.json, --input, "{data}/InputData_4000.txt"]
+    exit: 2
+    stderr: "V.json: version: 7 is not supported"
+  - id: fm-predict-model-shape
+    about: "a model that says 10 neurons, its matrices have 30"
+    setup:
+      - {neurohex: [fm, eval, --input, "{data}/InputData_4000.txt", --target,
+                    "{data}/TargetData_4000.txt", --save, M.json]}
+      - {json_set: S.json, from: M.json, pointer: /params/reservoir/size, value: "10"}
+    argv: [fm, predict, --model, S.json, --input, "{data}/InputData_4000.txt"]
+    exit: 2
+    stderr: "S.json: weights.weights: has 30 rows, expected 10"
+  - id: fm-predict-model-number-overflow
+    about: "a model with a number too large for a double (1e999)"
+    setup:
+      - {write: M.json, text: "{\"format\": \"neurohex-esn\", \"version\": 1e999}\n"}
+    argv: [fm, predict, --model, M.json, --input, "{data}/InputData_4000.txt"]
+    exit: 2
+    stderr: "M.json: not a valid JSON model"
+  - id: fm-predict-input-non-numeric
+    about: "a predict input with a word on line 2"
+    setup:
+      - {neurohex: [fm, eval, --input, "{data}/InputData_4000.txt", --target,
+                    "{data}/TargetData_4000.txt", --save, M.json]}
+      - {write: in.txt, text: "0.5\nfoot\n"}
+    argv: [fm, predict, --model, M.json, --input, in.txt]
+    exit: 2
+    stderr: "in.txt:2: not a number: 'foot'"
+  - id: fm-predict-out-unwritable
+    about: "--out in a folder that does not exist"
+    setup:
+      - {neurohex: [fm, eval, --input, "{data}/InputData_4000.txt", --target,
+                    "{data}/TargetData_4000.txt", --save, M.json]}
+    argv: [fm, predict, --model, M.json, --input, "{data}/InputData_4000.txt", --out,
+           nodir/p.txt]
+    exit: 2
+    stderr: "nodir/p.txt"
+
+  # ---- gait -------------------------------------------------------------------------------
+  - id: gait-nothing
+    about: gait without --gait or --mi
+    argv: [gait]
+    exit: 2
+    stderr: "give --gait NAME"
+  - id: gait-unknown
+    about: a gait that does not exist
+    argv: [gait, --gait, gallop]
+    exit: 2
+    stderr: "gallop"
+  - id: gait-mi-range
+    about: "--mi 0.9 (allowed: [0, 0.5])"
+    argv: [gait, --mi, "0.9"]
+    exit: 2
+    stderr: "--mi"
+  - id: gait-and-mi
+    about: both --gait and --mi
+    argv: [gait, --gait, wave, --mi, "0.1"]
+    exit: 2
+    stderr: "excludes"
+  - id: gait-steps-zero
+    about: "--steps 0 (at least 1)"
+    argv: [gait, --gait, wave, --steps, "0"]
+    exit: 2
+    stderr: "--steps"
+  - id: gait-config-scalar
+    about: a config file that is one word, not a mapping
+    setup:
+      - {write: c.yaml, text: "hello\n"}
+    argv: [gait, --gait, wave, --config, c.yaml]
+    exit: 2
+    stderr: "c.yaml: must be a mapping"
+  - id: gait-config-unknown-key
+    about: a cpg section with an unknown key
+    setup:
+      - {write: c.yaml, text: "cpg:\n  rhythm: 3\n"}
+    argv: [gait, --gait, wave, --config, c.yaml]
+    exit: 2
+    stderr: "unknown key 'rhythm'"
+  - id: gait-csv-unwritable
+    about: "--csv in a folder that does not exist"
+    argv: [gait, --gait, wave, --steps, "10", --csv, nodir/g.csv]
+    exit: 2
+    stderr: "nodir/g.csv: folder nodir does not exist"
+
+  # ---- limits -----------------------------------------------------------------------------
+  - id: limits-no-scenario
+    about: limits without --scenario
+    argv: [limits]
+    exit: 2
+    stderr: "--scenario is required"
+  - id: limits-flat
+    about: limits on a scenario without a size
+    argv: [limits, --scenario, flat]
+    exit: 2
+    stderr: "--scenario flat: valid: gap, obstacle"
+  - id: limits-unknown-ablation
+    about: "--ablation that does not exist"
+    argv: [limits, --scenario, gap, --ablation, legs]
+    exit: 2
+    stderr: "--ablation legs: unknown ablation"
+  - id: limits-seeds-zero
+    about: "--seeds 0 (allowed: 1…1000)"
+    argv: [limits, --scenario, gap, --seeds, "0"]
+    exit: 2
+    stderr: "--seeds"
+  - id: limits-min-above-max
+    about: "--min above --max"
+    argv: [limits, --scenario, gap, --ablation, pure_cpg, --min, "0.3", --max, "0.1"]
+    exit: 2
+    stderr: "--min/--max/--resolution"
+  - id: limits-no-weights
+    about: the full system without --weights
+    argv: [limits, --scenario, gap]
+    exit: 2
+    stderr: "neurohex train --out"
+  - id: limits-weights-corrupt
+    about: a weights file that is not JSON
+    setup:
+      - {write: W.json, text: "{ \"format\": \n"}
+    argv: [limits, --scenario, obstacle, --weights, W.json]
+    exit: 2
+    stderr: "W.json: not valid JSON"
+
+  # ---- reproduce --------------------------------------------------------------------------
+  - id: reproduce-no-out
+    about: reproduce without --out
+    argv: [reproduce, --quick]
+    exit: 2
+    stderr: "--out is required"
+  - id: reproduce-threads-zero
+    about: "--threads 0 (allowed: 1…64)"
+    argv: [reproduce, --quick, --out, rep, --threads, "0"]
+    exit: 2
+    stderr: "--threads"
+  - id: reproduce-weights-missing
+    about: "--weights names no file"
+    argv: [reproduce, --quick, --out, rep, --weights, nope.json]
+    exit: 2
+    stderr: "--weights nope.json: not found"
+  - id: reproduce-weights-corrupt
+    about: a weights file cut off after 1000 bytes
+    setup:
+      - {weights: W.json}
+      - {truncate: T.json, from: W.json, bytes: 1000}
+    argv: [reproduce, --quick, --out, rep, --weights, T.json]
+    exit: 2
+    stderr: "T.json: not valid JSON"
+  - id: reproduce-weights-log-corrupt
+    about: valid weights next to a corrupt W.json.log.json
+    setup:
+      - {weights: W.json}
+      - {write: W.json.log.json, text: "{\"nrmse\": [\n"}
+    argv: [reproduce, --quick, --out, rep, --weights, W.json]
+    exit: 2
+    stderr: "W.json.log.json: not valid JSON"
+  - id: reproduce-out-is-file
+    about: "--out names a regular file"
+    setup:
+      - {write: rep, text: "a file\n"}
+    argv: [reproduce, --quick, --out, rep]
+    exit: 2
+    stderr: "--out rep: cannot create"
+
+  # ---- sweep ------------------------------------------------------------------------------
+  - id: sweep-no-spec
+    about: sweep without --spec
+    argv: [sweep, --out, sw]
+    exit: 2
+    stderr: "--spec and --out are required"
+  - id: sweep-spec-missing
+    about: "--spec names no file"
+    argv: [sweep, --spec, nope.yaml, --out, sw]
+    exit: 2
+    stderr: "nope.yaml: file not found"
+  - id: sweep-spec-not-mapping
+    about: a sweep file that is a list
+    setup:
+      - {write: s.yaml, text: "- gap\n- obstacle\n"}
+    argv: [sweep, --spec, s.yaml, --out, sw]
+    exit: 2
+    stderr: "s.yaml: a sweep file must be a mapping"
+  - id: sweep-spec-unknown-key
+    about: a sweep file with an unknown key
+    setup:
+      - {write: s.yaml, text: "scenario: gap\nrepeats: 3\n"}
+    argv: [sweep, --spec, s.yaml, --out, sw]
+    exit: 2
+    stderr: "s.yaml: unknown key 'repeats'; valid keys:"
+  - id: sweep-spec-no-scenario
+    about: a sweep file without a scenario
+    setup:
+      - {write: s.yaml, text: "seeds: [1, 2]\n"}
+    argv: [sweep, --spec, s.yaml, --out, sw]
+    exit: 2
+    stderr: "key 'scenario' is required"
+  - id: sweep-spec-empty-range
+    about: "a range from 0.2 to 0.1"
+    setup:
+      - {write: s.yaml,
+         text: "scenario: gap\nparameters:\n  world.terrain.gap_width_m: {from: 0.2, to: 0.1, step: 0.01}\n"}
+    argv: [sweep, --spec, s.yaml, --out, sw]
+    exit: 2
+    stderr: "is empty or invalid"
+  - id: sweep-spec-list-as-key
+    about: a parameter key that is a list
+    setup:
+      - {write: s.yaml, text: "scenario: gap\nparameters:\n  ? [a, b]\n  : [1]\n"}
+    argv: [sweep, --spec, s.yaml, --out, sw]
+    exit: 2
+    stderr: "a key must be plain text"
+  - id: sweep-spec-config-missing
+    about: a sweep file whose base config does not exist
+    setup:
+      - {write: s.yaml, text: "scenario: gap\nconfig: base.yaml\n"}
+    argv: [sweep, --spec, s.yaml, --out, sw]
+    exit: 2
+    stderr: "key 'config' names"
+  - id: sweep-spec-seed-overflow
+    about: a seed range past the largest integer
+    setup:
+      - {write: s.yaml, text: "scenario: gap\nseeds: {from: 9223372036854775807, count: 2}\n"}
+    argv: [sweep, --spec, s.yaml, --out, sw]
+    exit: 2
+    stderr: "key 'seeds' needs from"
+  - id: sweep-spec-too-big
+    about: a grid of more than 10^6 points
+    setup:
+      - {write: s.yaml,
+         text: "scenario: gap\nparameters:\n  a.b: {from: 0, to: 999, step: 1}\n  c.d: {from: 0, to: 9999, step: 1}\n"}
+    argv: [sweep, --spec, s.yaml, --out, sw, --list]
+    exit: 2
+    stderr: "more than the 1000000 allowed"
+  - id: sweep-spec-unknown-parameter
+    about: a parameter the run config does not have (the first run refuses it)
+    setup:
+      - {write: s.yaml,
+         text: "scenario: flat\ngait: tripod\nsteps: 2\nargs: [--no-adaptation]\nparameters:\n  world.terrain.moon_dust: [1]\n"}
+    argv: [sweep, --spec, s.yaml, --out, sw, --jobs, "1"]
+    exit: 2
+    stderr: "unknown key 'moon_dust'"
+  - id: sweep-shard-malformed
+    about: "--shard 4/4 (K must be below N)"
+    setup:
+      - {write: s.yaml, text: "scenario: gap\n"}
+    argv: [sweep, --spec, s.yaml, --out, sw, --shard, 4/4, --list]
+    exit: 2
+    stderr: "--shard 4/4: expected K/N"
+  - id: sweep-jobs-zero
+    about: "--jobs 0 (allowed: 1…256)"
+    setup:
+      - {write: s.yaml, text: "scenario: gap\n"}
+    argv: [sweep, --spec, s.yaml, --out, sw, --jobs, "0"]
+    exit: 2
+    stderr: "--jobs"
+  - id: sweep-out-under-a-file
+    about: "sweep --out inside a regular file"
+    setup:
+      - {write: s.yaml, text: "scenario: flat\nsteps: 2\nargs: [--no-adaptation]\n"}
+      - {write: file.txt, text: "x\n"}
+    argv: [sweep, --spec, s.yaml, --out, file.txt/sw]
+    exit: 2
+    stderr: "--out file.txt/sw: cannot create the folder"
+  - id: sweep-merge-missing-folder
+    about: sweep merge of a folder that does not exist
+    argv: [sweep, merge, nodir, --out, merged]
+    exit: 2
+    stderr: "nodir"
+  - id: sweep-merge-not-a-sweep
+    about: sweep merge of a folder without runs/
+    setup:
+      - {mkdir: empty}
+    argv: [sweep, merge, empty, --out, merged]
+    exit: 2
+    stderr: "empty: not a sweep folder (no runs/ inside)"
+  - id: sweep-merge-no-out
+    about: sweep merge without --out
+    setup:
+      - {mkdir: sw/runs}
+    argv: [sweep, merge, sw]
+    exit: 2
+    stderr: "--out is required"
+  - id: sweep-merge-out-under-a-file
+    about: "sweep merge --out inside a regular file"
+    setup:
+      - {mkdir: sw/runs}
+      - {write: file.txt, text: "x\n"}
+    argv: [sweep, merge, sw, --out, file.txt/merged]
+    exit: 2
+    stderr: "--out file.txt/merged: cannot create the folder"
