@@ -1,7 +1,7 @@
 /// `neurohex run`: one scenario of SPEC §6 in the MuJoCo world, with the adaptive controller
 /// (trained forward models from --weights) or an ablation of it.
 ///   neurohex run --scenario NAME [--gait NAME] [--steps N] [--seed S] [--config FILE]
-///                [--weights FILE] [--no-adaptation] [--ablate reflexes|backbone]…
+///                [--weights FILE] [--learn] [--no-adaptation] [--ablate reflexes|backbone]…
 ///                [--forward-model reservoir|template]
 ///                [--out DIR] [--video FILE.mp4] [--snapshot STEP:FILE.png]… [--view NAME]
 ///                [--json] [--gap-width M] [--obstacle-height M] [--stairs-steps N]
@@ -35,6 +35,7 @@ struct RunOptionsCli {
   std::optional<long long> seed;
   std::string config;
   bool no_adaptation = false;
+  bool learn = false;
   std::string weights;
   std::vector<std::string> ablate;
   std::string forward_model;
@@ -66,6 +67,7 @@ experiment::RunConfig build_config(const RunOptionsCli& o) {
   if (o.steps) c.steps = *o.steps;
   if (o.seed) c.seed = *o.seed;
   if (o.no_adaptation) c.agent.ablation.adaptation = false;
+  if (o.learn) c.learn_online = true;
   if (!o.weights.empty()) c.weights = o.weights;
   for (const auto& a : o.ablate) {
     if (a == "reflexes") {
@@ -195,6 +197,9 @@ Registration reg{[](CLI::App& app) {
   sub->add_option("--weights", o->weights, "trained forward models (from 'neurohex train')");
   sub->add_flag("--no-adaptation", o->no_adaptation,
                 "pure CPG: every reflex and the backbone control off (SPEC §7 a)");
+  sub->add_flag("--learn", o->learn,
+                "forward models learn online during the run (fresh reservoirs from --seed, or on "
+                "from --weights)");
   sub->add_option("--ablate", o->ablate, "switch off: reflexes | backbone (repeatable)");
   sub->add_option("--forward-model", o->forward_model,
                   "reservoir (default) | template (the CPG's stance flag with a fixed lag)");

@@ -65,6 +65,7 @@ void ControllerParams::validate(const std::string& where) const {
   reflexes.validate(where + ".reflexes");
   gap.validate(where + ".gap");
   climb.validate(where + ".climb");
+  faults.validate(where + ".faults");
 }
 
 std::optional<int> gait_output(cpg::Gait gait) {
@@ -85,7 +86,8 @@ Controller::Controller(const ControllerParams& params, cpg::Gait gait,
     : params_(params),
       gait_(gait),
       cpg_(params.cpg, cpg::gait_mi(gait)),
-      models_(std::move(models)) {
+      models_(std::move(models)),
+      monitor_(params.faults) {
   params_.validate("controller");
   set_gait(gait);
   set_learning(false);
@@ -106,7 +108,27 @@ void Controller::set_gait(cpg::Gait gait) {
 }
 
 void Controller::set_learning(bool on) {
-  for (auto& m : models_) m.set_learning(on);
+  for (int i = 0; i < kLegCount; ++i) {
+    models_[static_cast<std::size_t>(i)].set_learning(on && !foot_faulty(monitor_.leg_faults(i)));
+  }
+}
+
+void Controller::isolate_faulty_legs() {
+  for (int i = 0; i < kLegCount; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const std::uint8_t bits = monitor_.leg_faults(i);
+    telemetry_.legs[k].fault = bits;
+    if (!foot_faulty(bits)) continue;
+    // The foot signal is not to be trusted: no learning from it, and no reflex or backbone
+    // drive out of its error.
+    if (models_[k].learning()) models_[k].set_learning(false);
+    auto& d = drives_[k];
+    d.drive = d.drive_prev = d.integral = d.elevation = 0.0;
+    telemetry_.legs[k].drive = telemetry_.legs[k].drive_prev = telemetry_.legs[k].elevation = 0.0;
+  }
+  for (int s = 0; s < kRangeSensorCount; ++s) {
+    telemetry_.range_faults[static_cast<std::size_t>(s)] = monitor_.range_faults(s);
+  }
 }
 
 void Controller::run_forward_models(const SensorFrame& frame, const cpg::CpgOutput& out) {
@@ -142,6 +164,12 @@ void Controller::plan_reflexes() {
   }
 }
 
+double Controller::trusted_foot_target(Leg leg) const {
+  const auto& t = telemetry_.legs[static_cast<std::size_t>(leg_index(leg))];
+  // A faulty foot sensor is replaced by what its forward model expects it to read.
+  return foot_faulty(t.fault) ? t.fm.prediction : t.fm.target;
+}
+
 void Controller::plan_backbone(const SensorFrame& frame) {
   const auto& b = behaviour();
   const bool adapt = params_.ablation.adaptation;
@@ -168,8 +196,7 @@ void Controller::plan_backbone(const SensorFrame& frame) {
   } else if (adapt && b.backbone == BackboneMode::Climb && params_.ablation.backbone) {
     ClimbBackboneInput in;
     in.range = frame.range;
-    in.front_foot_target = 0.5 * (telemetry_.legs[leg_index(Leg::R1)].fm.target +
-                                  telemetry_.legs[leg_index(Leg::L1)].fm.target);
+    in.front_foot_target = 0.5 * (trusted_foot_target(Leg::R1) + trusted_foot_target(Leg::L1));
     in.bj_angle = rad_to_bj_units(jp, frame.joint_angle_rad[kBackboneJoint]);
     const auto climb = step_climb_backbone(params_.climb, climb_, in);
     input_.bj_command = climb.bj_command;
@@ -187,16 +214,20 @@ void Controller::plan_backbone(const SensorFrame& frame) {
   telemetry_.bj_command = input_.bj_command.value_or(jp.bj_normal);
 }
 
-MotorCommand Controller::step(const SensorFrame& frame) {
+MotorCommand Controller::step(const SensorFrame& raw) {
+  const SensorFrame& frame = monitor_.observe(raw, last_command_, has_last_command_);
   input_.yaw_rad = std::isfinite(frame.yaw_rad) ? frame.yaw_rad : 0.0;
   const cpg::CpgOutput& out = cpg_.step(input_);
   run_forward_models(frame, out);
+  isolate_faulty_legs();
   telemetry_.adaptive_event = false;
   plan_reflexes();
   plan_backbone(frame);
   for (const double q : out.command.target_rad) {
     if (!std::isfinite(q)) throw NumericalError("controller: non-finite joint target");
   }
+  last_command_ = out.command;
+  has_last_command_ = true;
   return out.command;
 }
 

@@ -59,8 +59,10 @@ MotorCommand AdaptiveAgent::step(const SensorFrame& frame) {
     was_elevating_[i] = leg.reflex.elevate;
   }
   const double bj_deg = frame.joint_angle_rad[kBackboneJoint] * 180.0 / std::numbers::pi;
-  bj_max_deg_ = std::max(bj_max_deg_, bj_deg);
-  bj_min_deg_ = std::min(bj_min_deg_, bj_deg);
+  if (std::isfinite(bj_deg)) {  // a broken BJ sensor must not poison the extremes
+    bj_max_deg_ = std::max(bj_max_deg_, bj_deg);
+    bj_min_deg_ = std::min(bj_min_deg_, bj_deg);
+  }
   ++steps_;
   return command;
 }
@@ -69,8 +71,9 @@ std::string AdaptiveAgent::csv_header() const {
   std::string h;
   for (const Leg leg : kAllLegs) {
     const auto n = leg_name(leg);
-    for (const char* col : {"input", "pred", "foot", "error", "A", "A_prev", "E", "off_ctr_deg",
-                            "off_fti_deg", "elevate", "off_tc_max_deg", "off_fti_max_deg"}) {
+    for (const char* col :
+         {"input", "pred", "foot", "error", "A", "A_prev", "E", "off_ctr_deg", "off_fti_deg",
+          "elevate", "off_tc_max_deg", "off_fti_max_deg", "fault"}) {
       h += fmt::format(",{}.{}", col, n);
     }
   }
@@ -82,10 +85,11 @@ void AdaptiveAgent::append_csv(std::string& row) const {
   const auto& t = controller_->telemetry();
   for (const auto& leg : t.legs) {
     row += fmt::format(
-        ",{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.4g},{:.4g},{},{:.4g},{:.4g}",
+        ",{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.4g},{:.4g},{},{:.4g},{:.4g},{}",
         leg.efference, leg.fm.prediction, leg.fm.target, leg.fm.filtered_error, leg.drive,
         leg.drive_prev, leg.elevation, leg.reflex.ctr_offset_deg, leg.reflex.fti_offset_deg,
-        leg.reflex.elevate ? 1 : 0, leg.tc_max_shift_deg, leg.fti_max_shift_deg);
+        leg.reflex.elevate ? 1 : 0, leg.tc_max_shift_deg, leg.fti_max_shift_deg,
+        static_cast<int>(leg.fault));
   }
   row += fmt::format(",{:.4g}", t.bj_command * controller_->params().cpg.joints.bj_range_deg);
 }
@@ -108,6 +112,25 @@ void AdaptiveAgent::add_summary(nlohmann::json& summary) const {
   summary["bj_max_deg"] = steps_ > 0 ? bj_max_deg_ : 0.0;
   summary["bj_min_deg"] = steps_ > 0 ? bj_min_deg_ : 0.0;
   summary["ablation"] = ablation_name(controller_->params());
+  summary["faults"] = faults_json();
+}
+
+nlohmann::json AdaptiveAgent::faults_json() const {
+  const control::FaultMonitor& m = controller_->faults();
+  nlohmann::json legs = nlohmann::json::object();
+  for (const Leg leg : kAllLegs) {
+    const int i = leg_index(leg);
+    if (m.leg_faults(i) == 0) continue;
+    legs[std::string(leg_name(leg))] = {{"faults", control::leg_fault_names(m.leg_faults(i))},
+                                        {"first_step", m.leg_fault_step(i)}};
+  }
+  nlohmann::json range = nlohmann::json::object();
+  for (int s = 0; s < kRangeSensorCount; ++s) {
+    if (m.range_faults(s) != 0) {
+      range[s == 0 ? "left" : "right"] = control::range_fault_names(m.range_faults(s));
+    }
+  }
+  return {{"any", m.any()}, {"legs", legs}, {"range", range}};
 }
 
 }  // namespace neurohex::experiment

@@ -53,7 +53,8 @@ void RunConfig::validate(std::string_view where) const {
     throw InputError(
         "an adaptive run needs trained forward models: make them with 'neurohex train --out "
         "weights.json' and pass '--weights weights.json' (or run the pure CPG with "
-        "--no-adaptation, or the trivial predictor with --forward-model template)");
+        "--no-adaptation, the trivial predictor with --forward-model template, or learn online "
+        "from scratch with --learn)");
   }
   if (!weights.empty() && !std::filesystem::exists(weights)) {
     throw InputError(w + ": weights file " + weights +
@@ -62,7 +63,7 @@ void RunConfig::validate(std::string_view where) const {
 }
 
 bool RunConfig::needs_weights() const {
-  return agent.ablation.adaptation &&
+  return agent.ablation.adaptation && !learn_online &&
          agent.forward_model.predictor == control::Predictor::Reservoir;
 }
 

@@ -110,7 +110,7 @@ Json summary_json(const RunConfig& c, const RunResult& r) {
 
 std::unique_ptr<Agent> make_agent(const RunConfig& config) {
   const cpg::Gait gait = config.resolved_gait();
-  if (!config.agent.ablation.adaptation && config.weights.empty()) {
+  if (!config.agent.ablation.adaptation && config.weights.empty() && !config.learn_online) {
     CpgAgentParams p;  // the pure CPG; with weights the forward models also run (fm_nrmse)
     p.gait = gait;
     p.cpg = config.agent.cpg;
@@ -120,12 +120,12 @@ std::unique_ptr<Agent> make_agent(const RunConfig& config) {
   if (config.weights.empty()) {
     controller = std::make_unique<control::Controller>(config.agent, gait,
                                                        static_cast<std::uint64_t>(config.seed));
-    controller->set_learning(false);
   } else {
     controller = std::make_unique<control::Controller>(
         config.agent, gait,
         control::forward_models(config.agent.forward_model, control::load_weights(config.weights)));
   }
+  controller->set_learning(config.learn_online);
   return std::make_unique<AdaptiveAgent>(std::move(controller),
                                          config.agent.integrator.warmup_steps);
 }

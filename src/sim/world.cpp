@@ -63,10 +63,12 @@ void WorldParams::validate(std::string_view where) const {
   start.validate(w + ".start");
   stand.validate(w + ".stand");
   stability.validate(w + ".stability");
+  faults.validate(w + ".faults");
 }
 
 World::World(const WorldParams& params) : params_(params) {
   params_.validate("world");
+  faults_ = FaultInjector(params_.faults);
   install_warning_handler();
   layout_ = terrain_layout(params_.terrain);
   model_ = load_model_from_string(scene_mjcf(params_.robot, params_.sensors, params_.terrain));
@@ -166,6 +168,7 @@ SensorFrame World::reset(std::uint64_t seed) {
   energy_j_ = 0.0;
   steps_ = 0;
   time_origin_s_ = data_->time;
+  faults_.reset();
   return sense();
 }
 
@@ -177,7 +180,13 @@ SensorFrame World::step(const MotorCommand& command) {
       fail(fmt::format("command for joint {} is not finite", joint_name(i)));
     }
   }
-  for (int k = 0; k < params_.robot.substeps; ++k) physics_substep(command);
+  MotorCommand applied = command;
+  if (faults_.active()) {
+    std::array<double, kJointCount> measured{};
+    for (int i = 0; i < kJointCount; ++i) measured[i] = data_->qpos[qpos_adr_[i]];
+    faults_.hold(applied, measured, data_->time - time_origin_s_);
+  }
+  for (int k = 0; k < params_.robot.substeps; ++k) physics_substep(applied);
   check_body();
   ++steps_;
   return sense();
@@ -290,6 +299,7 @@ SensorFrame World::sense() {
   s.roll_rad = pose.roll_rad;
   s.pitch_rad = pose.pitch_rad;
   s.yaw_rad = pose.yaw_rad;
+  faults_.corrupt(s);
   return s;
 }
 

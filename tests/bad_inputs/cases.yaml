@@ -300,6 +300,27 @@ cases:
     argv: [run, --no-adaptation, --steps, "2", --config, c.yaml, --out, out]
     exit: 2
     stderr: "unknown key 'sceanrio'"
+  - id: config-fault-unknown-leg
+    about: an injected fault on a leg that does not exist
+    setup:
+      - {write: c.yaml, text: "world:\n  faults:\n    foot: {legs: [R7], mode: nan}\n"}
+    argv: [run, --no-adaptation, --steps, "2", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "world.faults.foot: legs: unknown leg 'R7'"
+  - id: config-fault-mode-without-legs
+    about: a fault mode with no leg to break
+    setup:
+      - {write: c.yaml, text: "world:\n  faults:\n    foot: {mode: stuck}\n"}
+    argv: [run, --no-adaptation, --steps, "2", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "needs at least one leg"
+  - id: config-fault-unknown-mode
+    about: an unknown fault mode
+    setup:
+      - {write: c.yaml, text: "world:\n  faults:\n    range: {sides: [left], mode: broken}\n"}
+    argv: [run, --no-adaptation, --steps, "2", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "unknown value 'broken'"
   - id: config-wrong-type
     about: "steps: many"
     setup:

@@ -1,3 +1,8 @@
 neurohex_add_test(control_tests
-  SOURCES test_foot_signal.cpp test_error_integrator.cpp test_backbone.cpp test_controller.cpp test_weights_file.cpp
+  SOURCES test_foot_signal.cpp test_error_integrator.cpp test_backbone.cpp test_controller.cpp test_weights_file.cpp test_fault_monitor.cpp
+  LIBS neurohex_control)
+
+# The 10⁶-step soak runs alone so that it does not serialise the fast tests.
+neurohex_add_test(control_soak_tests
+  SOURCES test_soak.cpp
   LIBS neurohex_control)

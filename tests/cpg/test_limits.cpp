@@ -3,29 +3,15 @@
 #include <numbers>
 #include <random>
 
+#include "../support/spec_limits.hpp"
 #include "neurohex/cpg/cpg.hpp"
 
 namespace neurohex::cpg {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using testing::kDeg;
+using testing::spec_limit;
 constexpr long long kSteps = 100000;  // issue 3: 10^5 steps per preset
-
-/// Joint limits of SPEC §1, written here independently of JointLimits' defaults.
-std::pair<double, double> spec_limit(int j) {
-  if (j == kBackboneJoint) return {-45.0 * kDeg, 45.0 * kDeg};
-  const Leg leg = static_cast<Leg>(j / kJointsPerLeg);
-  switch (static_cast<LegJoint>(j % kJointsPerLeg)) {
-    case LegJoint::TC:
-      return is_middle(leg) ? std::pair{-60.0 * kDeg, 60.0 * kDeg}
-                            : std::pair{-70.0 * kDeg, 70.0 * kDeg};
-    case LegJoint::CTr:
-      return {-75.0 * kDeg, 75.0 * kDeg};
-    case LegJoint::FTi:
-      return {-130.0 * kDeg, -20.0 * kDeg};
-  }
-  return {0.0, 0.0};
-}
 
 void expect_within_limits(const CpgOutput& out, long long t) {
   for (int j = 0; j < kJointCount; ++j) {

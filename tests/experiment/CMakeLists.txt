@@ -1,5 +1,5 @@
 neurohex_add_test(test_experiment
-  SOURCES test_walking.cpp test_runner.cpp
+  SOURCES test_walking.cpp test_runner.cpp test_faults_run.cpp
   LIBS neurohex_experiment)
 neurohex_add_test(test_cli_run
   SOURCES test_cli_run.cpp
@@ -13,3 +13,7 @@ neurohex_add_test(test_reproduce
   SOURCES test_reproduce.cpp
   LIBS neurohex_experiment nlohmann_json::nlohmann_json)
 add_dependencies(test_reproduce neurohex)
+# 10⁵ control steps per terrain, each terrain its own CTest test (label soak).
+add_executable(test_terrain_soak test_terrain_soak.cpp)
+target_link_libraries(test_terrain_soak PRIVATE neurohex_experiment GTest::gtest GTest::gtest_main)
+gtest_discover_tests(test_terrain_soak DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS soak)

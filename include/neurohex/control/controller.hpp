@@ -20,6 +20,7 @@
 #include "neurohex/control/backbone_climb.hpp"
 #include "neurohex/control/backbone_gap.hpp"
 #include "neurohex/control/error_integrator.hpp"
+#include "neurohex/control/fault_monitor.hpp"
 #include "neurohex/control/forward_model.hpp"
 #include "neurohex/control/reflexes.hpp"
 #include "neurohex/cpg/cpg.hpp"
@@ -96,6 +97,7 @@ struct ControllerParams {
   ClimbBackboneParams climb;
   GaitBehaviours behaviours;
   Ablation ablation;
+  FaultMonitorParams faults;  ///< sensor and servo fault detection (fault_monitor.hpp)
 
   /// Throws InputError naming `where` and the key.
   void validate(const std::string& where) const;
@@ -110,6 +112,7 @@ struct ControllerParams {
     v("climb", climb);
     v("behaviours", behaviours);
     v("ablation", ablation);
+    v("faults", faults);
   }
 };
 
@@ -130,6 +133,7 @@ struct LegTelemetry {
   LegReflex reflex;
   double tc_max_shift_deg = 0.0;   ///< gap reach shift
   double fti_max_shift_deg = 0.0;  ///< gap extension shift
+  std::uint8_t fault = 0;          ///< fault_monitor.hpp LegFaultBit bits (latched)
 };
 
 struct ControllerTelemetry {
@@ -138,6 +142,7 @@ struct ControllerTelemetry {
   GapPhase gap_phase = GapPhase::Idle;
   double obstacle = 0.0;        ///< climbing N0
   bool adaptive_event = false;  ///< a reflex or the backbone acts from the next step
+  std::array<std::uint8_t, kRangeSensorCount> range_faults{};  ///< fault_monitor.hpp bits
 };
 
 class Controller {
@@ -148,8 +153,9 @@ class Controller {
   Controller(const ControllerParams& params, cpg::Gait gait,
              std::array<LegForwardModel, kLegCount> models);
 
-  /// One control step. Allocates nothing. Throws NumericalError if a non-finite command would
-  /// leave the controller.
+  /// One control step. Allocates nothing. Non-finite or stuck sensor readings are caught by
+  /// the fault monitor (fault_monitor.hpp; telemetry().leg_faults) and never reach the forward
+  /// models. Throws NumericalError if a non-finite command would leave the controller.
   MotorCommand step(const SensorFrame& frame);
 
   /// Changes gait while walking (the CPG moves MI smoothly). Throws InputError when the
@@ -162,12 +168,15 @@ class Controller {
   const ControllerTelemetry& telemetry() const { return telemetry_; }
   const cpg::CpgOutput& cpg_output() const { return cpg_.output(); }
   const std::array<LegForwardModel, kLegCount>& models() const { return models_; }
+  const FaultMonitor& faults() const { return monitor_; }
   std::array<LegForwardModel, kLegCount>& models() { return models_; }
 
  private:
   void run_forward_models(const SensorFrame& frame, const cpg::CpgOutput& out);
   void plan_reflexes();
   void plan_backbone(const SensorFrame& frame);
+  void isolate_faulty_legs();
+  double trusted_foot_target(Leg leg) const;
   const GaitBehaviour& behaviour() const { return params_.behaviours.at(gait_); }
 
   ControllerParams params_;
@@ -180,6 +189,9 @@ class Controller {
   ClimbBackboneState climb_;
   cpg::CpgInput input_;
   ControllerTelemetry telemetry_;
+  FaultMonitor monitor_;
+  MotorCommand last_command_;
+  bool has_last_command_ = false;
 };
 
 }  // namespace neurohex::control

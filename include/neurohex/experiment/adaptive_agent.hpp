@@ -39,16 +39,19 @@ class AdaptiveAgent final : public Agent {
 
   /// Extra CSV columns (after the runner's own): per leg the input (efference copy),
   /// prediction, actual foot signal,
-  /// error, A, A_prev, E and the applied offsets; then the BJ command.
+  /// error, A, A_prev, E, the applied offsets and the fault bits; then the BJ command.
   std::string csv_header() const override;
   void append_csv(std::string& row) const override;
-  /// fm_nrmse, searching_events, elevation_events, bj_max_deg, bj_min_deg, ablation.
+  /// fm_nrmse, searching_events, elevation_events, bj_max_deg, bj_min_deg, ablation, and
+  /// faults: {any, legs: {R1: {faults: "foot_stuck", first_step: 271}}, range: {left: …}}.
   void add_summary(nlohmann::json& summary) const override;
 
   const control::Controller& controller() const { return *controller_; }
   control::Controller& controller() { return *controller_; }
 
  private:
+  nlohmann::json faults_json() const;
+
   std::unique_ptr<control::Controller> controller_;
   long skip_steps_;
   long steps_ = 0;

@@ -10,6 +10,7 @@
 ///   steps: 0                 # control steps; 0 = the scenario's time limit
 ///   seed: 1
 ///   weights: weights.json    # trained forward models (neurohex train); needed when adaptive
+///   learn_online: false      # true: the forward models learn during the run (no weights needed)
 ///   contact_threshold: 0.25  # foot signal ≥ this counts as ground contact (agreement metric)
 ///   world: { robot: {...}, terrain: {...}, sensors: {...}, start: {...}, ... }
 ///   agent: { cpg: {...}, forward_model: {...}, integrator: {...}, reflexes: {...},
@@ -39,17 +40,21 @@ using AgentConfig = control::ControllerParams;
 /// One run.
 struct RunConfig {
   sim::TerrainKind scenario = sim::TerrainKind::Flat;
-  std::string gait;                 ///< "" = default_gait(scenario)
-  long long steps = 0;              ///< 0 = the scenario's time limit / control step
-  long long seed = 1;               ///< ≥ 0
-  std::string weights;              ///< trained forward models; "" = none
+  std::string gait;     ///< "" = default_gait(scenario)
+  long long steps = 0;  ///< 0 = the scenario's time limit / control step
+  long long seed = 1;   ///< ≥ 0
+  std::string weights;  ///< trained forward models; "" = none
+  /// The forward models learn online during the run (the paper's mode): from fresh reservoirs
+  /// seeded by `seed`, or on from `weights` when given. Needs no weights file.
+  bool learn_online = false;
   double contact_threshold = 0.25;  ///< [choose] see contact_agreement.hpp
   sim::WorldParams world;           ///< world.terrain.kind is overwritten by `scenario`
   AgentConfig agent;
 
   /// The gait actually used.
   cpg::Gait resolved_gait() const;
-  /// True when the reservoir forward models act (adaptation on, reservoir predictor).
+  /// True when trained reservoir forward models must be loaded (adaptation on, reservoir
+  /// predictor, not learning online).
   bool needs_weights() const;
   /// The number of steps actually run.
   long long resolved_steps() const;
@@ -63,6 +68,7 @@ struct RunConfig {
     v("steps", steps);
     v("seed", seed);
     v("weights", weights);
+    v("learn_online", learn_online);
     v("contact_threshold", contact_threshold);
     v("world", world);
     v("agent", agent);

@@ -37,6 +37,7 @@
 
 #include "neurohex/core/error.hpp"
 #include "neurohex/robot.hpp"
+#include "neurohex/sim/faults.hpp"
 #include "neurohex/sim/model_loader.hpp"
 #include "neurohex/sim/robot_params.hpp"
 #include "neurohex/sim/sensors.hpp"
@@ -92,6 +93,7 @@ struct WorldParams {
   StartParams start;
   StandParams stand;
   StabilityParams stability;
+  FaultParams faults;  ///< injected sensor and servo faults (faults.hpp); none by default
 
   /// Validates every part (InputError names "<where>.<part>" and the key).
   void validate(std::string_view where) const;
@@ -103,6 +105,7 @@ struct WorldParams {
     v("start", start);
     v("stand", stand);
     v("stability", stability);
+    v("faults", faults);
   }
 };
 
@@ -191,6 +194,7 @@ class World {
   double time_origin_s_ = 0.0;
   long steps_ = 0;
   std::string failure_;
+  FaultInjector faults_;
 };
 
 }  // namespace neurohex::sim
