@@ -1,0 +1,6 @@
+# The 15 cm gap with the full system on seeds 1..30 (docs/results.md, "every seed"):
+#   neurohex sweep --spec sweeps/gap_30_seeds.yaml --out out/gap30 --jobs 2
+# Needs out/weights.json (scripts/demo, or neurohex train --out out/weights.json).
+scenario: gap
+args: [--weights, out/weights.json]
+seeds: {from: 1, count: 30}
