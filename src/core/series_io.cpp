@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -13,6 +14,10 @@
 namespace neurohex {
 
 namespace {
+/// Largest input file read [choose: 1 GiB; the recordings are < 1 MB, a weights file of six
+/// N = 1000 reservoirs ≈ 150 MB; anything larger is a wrong path, not a project file].
+constexpr std::uintmax_t kMaxTextFileBytes = std::uintmax_t{1} << 30U;
+
 std::string_view trim(std::string_view s) {
   const auto first = s.find_first_not_of(" \t\r");
   if (first == std::string_view::npos) return {};
@@ -70,6 +75,17 @@ std::string read_text_file(const std::filesystem::path& path) {
   }
   if (std::filesystem::is_directory(path, ec)) {
     throw InputError(fmt::format("{}: is a folder, expected a file", path.string()));
+  }
+  // A device (/dev/zero), FIFO or socket would block or never end: only regular files.
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw InputError(fmt::format(
+        "{}: not a regular file (a device, FIFO or socket is not read), expected a file",
+        path.string()));
+  }
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxTextFileBytes) {
+    throw InputError(fmt::format("{}: {} bytes, larger than the {} bytes an input file may have",
+                                 path.string(), size, kMaxTextFileBytes));
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot be read", path.string()));

@@ -466,6 +466,18 @@ cases:
     argv: [fm, eval, --input, in.txt, --target, t.txt]
     exit: 2
     stderr: "in.txt:1: not a number: '\\x7fELF\\x02"
+  - id: fm-eval-input-device
+    about: a device (never-ending /dev/zero) as a data file
+    setup:
+      - {write: t.txt, text: "0\n"}
+    argv: [fm, eval, --input, /dev/zero, --target, t.txt]
+    exit: 2
+    stderr: "/dev/zero: not a regular file"
+  - id: config-device
+    about: a device (never-ending /dev/zero) as a config file
+    argv: [run, --no-adaptation, --steps, "2", --config, /dev/zero, --out, out]
+    exit: 2
+    stderr: "/dev/zero: not a regular file"
   - id: fm-eval-length-mismatch
     about: input and target of different lengths
     setup:

@@ -1,6 +1,8 @@
 #include "neurohex/core/series_io.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <filesystem>
 
@@ -41,6 +43,22 @@ TEST(SeriesIo, RejectsBadInputWithLineNumbers) {
 
 TEST(SeriesIo, MissingFileIsAnInputError) {
   EXPECT_THROW(read_series("/nonexistent/file.txt"), InputError);
+}
+
+TEST(SeriesIo, DevicesAndFifosAreRefusedNotRead) {
+  // /dev/zero would never end and a FIFO would block: both must be refused at once.
+  try {
+    read_text_file("/dev/zero");
+    FAIL() << "/dev/zero was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+  }
+  const auto fifo =
+      std::filesystem::temp_directory_path() / ("neurohex_fifo_" + std::to_string(::getpid()));
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_THROW(read_text_file(fifo), InputError);
+  std::filesystem::remove(fifo);
 }
 
 TEST(SeriesIo, WriteThenReadIsExact) {

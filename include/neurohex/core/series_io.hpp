@@ -18,7 +18,8 @@ std::vector<double> read_series(const std::filesystem::path& path);
 /// Writes a series, one value per line with full precision, atomically.
 void write_series(const std::filesystem::path& path, const std::vector<double>& values);
 
-/// Reads a whole file into a string; throws InputError when it is missing or unreadable.
+/// Reads a whole file into a string; throws InputError when it is missing, unreadable, not a
+/// regular file (a device or FIFO) or larger than 1 GiB.
 std::string read_text_file(const std::filesystem::path& path);
 
 }  // namespace neurohex
