@@ -12,6 +12,7 @@ namespace neurohex::control {
 namespace {
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr int kMaxWindowSteps = 100000;  ///< bounds of the step counts: > 1 h at 27 Hz is a typo
+constexpr double kMaxSpanDeg = 360.0;    ///< no joint turns further than a full circle
 
 template <std::size_t N>
 std::string bit_names(std::uint8_t bits,
@@ -52,7 +53,7 @@ std::string range_fault_names(std::uint8_t bits) {
 void FaultMonitorParams::validate(const std::string& where) const {
   require_in(where, "stuck_steps", stuck_steps, 2, kMaxWindowSteps);
   require_in(where, "follow_window_steps", follow_window_steps, 2, kMaxWindowSteps);
-  require_in(where, "follow_min_span_deg", follow_min_span_deg, 0.0, 360.0, Bounds::OpenLow);
+  require_in(where, "follow_min_span_deg", follow_min_span_deg, 0.0, kMaxSpanDeg, Bounds::OpenLow);
   require_in(where, "follow_ratio", follow_ratio, 0.0, 1.0, Bounds::OpenLow);
   require_in(where, "follow_windows", follow_windows, 1, kMaxWindowSteps);
 }
@@ -85,7 +86,6 @@ void FaultMonitor::raise_leg(int leg, std::uint8_t bit) {
 
 const SensorFrame& FaultMonitor::observe(const SensorFrame& raw, const MotorCommand& last_command,
                                          bool has_last) {
-  if (step_ == 0) reset();
   ++step_;
   clean_ = raw;
   if (!params_.enabled) return clean_;

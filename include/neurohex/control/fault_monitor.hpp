@@ -81,13 +81,14 @@ struct FaultMonitorParams {
 
 class FaultMonitor {
  public:
-  FaultMonitor() = default;
-  explicit FaultMonitor(const FaultMonitorParams& params) : params_(params) {}
+  FaultMonitor() : FaultMonitor(FaultMonitorParams{}) {}
+  explicit FaultMonitor(const FaultMonitorParams& params) : params_(params) { reset(); }
 
   /// Checks `raw` (the previous step's command is `last_command`, its first step `has_last`
   /// false) and returns the cleaned frame (valid until the next call).
   const SensorFrame& observe(const SensorFrame& raw, const MotorCommand& last_command,
                              bool has_last);
+  /// Clears every flag, counter and window (a fresh monitor).
   void reset();
 
   std::uint8_t leg_faults(int leg) const { return leg_faults_[static_cast<std::size_t>(leg)]; }
