@@ -19,6 +19,7 @@ struct TrainArgs {
   std::string out;
   long steps_per_gait = 2500;
   long eval_steps = 500;
+  long transition_steps = 500;
   std::string protocol = "gated";
   long long seed = 1;
   std::string config;
@@ -40,6 +41,7 @@ experiment::TrainConfig build(const TrainArgs& a) {
   }
   c.steps_per_gait = a.steps_per_gait;
   c.eval_steps = a.eval_steps;
+  c.transition_steps = a.transition_steps;
   c.seed = a.seed;
   c.validate(a.config.empty() ? "train" : a.config);
   return c;
@@ -78,6 +80,9 @@ Registration reg{[](CLI::App& app) {
       ->check(CLI::Range(1L, 10'000'000L));
   sub->add_option("--eval-steps", a->eval_steps, "steps per gait to measure the NRMSE")
       ->check(CLI::Range(1L, 10'000'000L));
+  sub->add_option("--transition-steps", a->transition_steps,
+                  "steps walked after each gait change before learning or scoring")
+      ->check(CLI::Range(0L, 10'000'000L));
   sub->add_option("--protocol", a->protocol, "gated (default) | paper (SPEC §3.4)");
   sub->add_option("--seed", a->seed, "seed of the reservoirs and the world")
       ->check(CLI::Range(0LL, 9'000'000'000'000'000'000LL));

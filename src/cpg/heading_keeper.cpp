@@ -13,10 +13,13 @@ namespace neurohex::cpg {
 namespace {
 constexpr double kSteerMin = -1.0;  ///< VRN input range (SPEC §2.5: clip)
 constexpr double kSteerMax = 1.0;
+/// The integral term never asks for more than the whole steering span (anti-wind-up).
+constexpr double kMaxIntegralCorrection = kSteerMax - kSteerMin;
 }  // namespace
 
 void HeadingKeeperParams::validate(std::string_view where) const {
   require_in(std::string(where), "gain", gain, 0.0, std::numeric_limits<double>::max());
+  require_in(std::string(where), "integral_gain", integral_gain, 0.0, 1.0);
 }
 
 double wrap_angle(double rad) {
@@ -36,7 +39,14 @@ Steering keep_heading(const HeadingKeeperParams& params, double yaw_rad, double 
     state.has_target = true;
   }
   if (!params.enabled) return base;
-  const double correction = params.gain * wrap_angle(state.target_rad - yaw_rad);
+  const double error = wrap_angle(state.target_rad - yaw_rad);
+  double integral_term = 0.0;
+  if (params.integral_gain > 0.0) {
+    const double limit = kMaxIntegralCorrection / params.integral_gain;
+    state.integral_rad = std::clamp(state.integral_rad + error, -limit, limit);
+    integral_term = params.integral_gain * state.integral_rad;
+  }
+  const double correction = params.gain * error + integral_term;
   return Steering{std::clamp(base.i3 + correction, kSteerMin, kSteerMax),
                   std::clamp(base.i4 - correction, kSteerMin, kSteerMax)};
 }

@@ -167,6 +167,7 @@ SensorFrame World::reset(std::uint64_t seed) {
   check_body();
   energy_j_ = 0.0;
   steps_ = 0;
+  foot_force_count_ = 0;  // the first frame reads the instantaneous force
   time_origin_s_ = data_->time;
   faults_.reset();
   return sense();
@@ -186,6 +187,8 @@ SensorFrame World::step(const MotorCommand& command) {
     for (int i = 0; i < kJointCount; ++i) measured[i] = data_->qpos[qpos_adr_[i]];
     faults_.hold(applied, measured, data_->time - time_origin_s_);
   }
+  foot_force_sum_.fill(0.0);
+  foot_force_count_ = 0;
   for (int k = 0; k < params_.robot.substeps; ++k) physics_substep(applied);
   check_body();
   ++steps_;
@@ -206,6 +209,8 @@ void World::physics_substep(const MotorCommand& command) {
   for (int i = 0; i < kJointCount; ++i) {
     energy_j_ += std::abs(d->actuator_force[i] * d->qvel[dof_adr_[i]]) * m->opt.timestep;
   }
+  for (int i = 0; i < kLegCount; ++i) foot_force_sum_[i] += d->sensordata[touch_adr_[i]];
+  ++foot_force_count_;
   check_substep();
 }
 
@@ -271,6 +276,13 @@ std::array<double, kLegCount> World::foot_forces_n() const {
   return f;
 }
 
+std::array<double, kLegCount> World::foot_forces_mean_n() const {
+  if (foot_force_count_ == 0) return foot_forces_n();
+  std::array<double, kLegCount> f = foot_force_sum_;
+  for (double& v : f) v /= foot_force_count_;
+  return f;
+}
+
 double World::range_distance_m(int sensor) const {
   return data_->sensordata[range_adr_[static_cast<std::size_t>(sensor)]];
 }
@@ -288,7 +300,7 @@ SensorFrame World::sense() {
   SensorFrame s;
   s.time_s = d->time - time_origin_s_;
   for (int i = 0; i < kJointCount; ++i) s.joint_angle_rad[i] = d->qpos[qpos_adr_[i]];
-  const auto forces = foot_forces_n();
+  const auto forces = params_.sensors.foot_force_mean ? foot_forces_mean_n() : foot_forces_n();
   for (int i = 0; i < kLegCount; ++i) {
     s.foot_contact[i] = noisy(foot_contact_signal(forces[i], reference_force_n_));
   }

@@ -364,6 +364,21 @@ cases:
     exit: 2
     stderr: "moon"
 
+  - id: config-heading-integral-gain
+    about: "agent.cpg.heading.integral_gain: 3 (allowed: [0, 1])"
+    setup:
+      - {write: c.yaml, text: "agent:\n  cpg:\n    heading:\n      integral_gain: 3\n"}
+    argv: [run, --no-adaptation, --steps, "2", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "c.yaml.agent.cpg.heading: integral_gain = 3 is outside the allowed range [0, 1]"
+  - id: config-foot-force-mean-not-bool
+    about: "world.sensors.foot_force_mean: maybe"
+    setup:
+      - {write: c.yaml, text: "world:\n  sensors:\n    foot_force_mean: maybe\n"}
+    argv: [run, --no-adaptation, --steps, "2", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "key 'foot_force_mean' cannot read 'maybe' as true/false"
+
   # ---- train ------------------------------------------------------------------------------
   - id: train-no-out
     about: train without --out
@@ -375,6 +390,11 @@ cases:
     argv: [train, --out, W.json, --steps-per-gait, "0"]
     exit: 2
     stderr: "--steps-per-gait"
+  - id: train-transition-negative
+    about: "--transition-steps -1 (allowed: 0…10^7)"
+    argv: [train, --out, W.json, --transition-steps, "-1"]
+    exit: 2
+    stderr: "--transition-steps"
   - id: train-unknown-protocol
     about: "--protocol that does not exist"
     argv: [train, --out, W.json, --protocol, magic]

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "neurohex/core/error.hpp"
 #include "neurohex/cpg/cpg.hpp"
 
 namespace neurohex::cpg {
@@ -39,6 +40,35 @@ TEST(HeadingKeeper, WrapsTheErrorAndCanBeTurnedOff) {
   const Steering off = keep_heading(p, 1.0, 0.0, {-0.7, -0.2}, s);
   EXPECT_EQ(off.i3, -0.7);
   EXPECT_EQ(off.i4, -0.2);
+}
+
+TEST(HeadingKeeper, IntegralTermAccumulatesTheErrorAndIsBounded) {
+  HeadingKeeperParams p;
+  p.gain = 1.0;
+  p.integral_gain = 0.01;
+  HeadingKeeperState s;
+  keep_heading(p, 0.0, kNoTarget, {}, s);  // latches target 0
+  Steering st;
+  for (int t = 1; t <= 10; ++t) st = keep_heading(p, -0.05, kNoTarget, {}, s);
+  EXPECT_NEAR(st.i3, -1.0 + 1.0 * 0.05 + 0.01 * 10 * 0.05, 1e-12) << "P + I·Σe";
+  for (int t = 0; t < 100000; ++t) keep_heading(p, -0.5, kNoTarget, {}, s);
+  EXPECT_LE(p.integral_gain * s.integral_rad, 2.0 + 1e-12) << "anti-wind-up";
+  // Back on target: the bounded integral unwinds within ~2/(I·e) steps, not forever.
+  int steps = 0;
+  while (keep_heading(p, 0.1, kNoTarget, {}, s).i3 > -1.0 && steps < 100000) ++steps;
+  EXPECT_LT(steps, 2.0 / (0.01 * 0.1) + 10);
+}
+
+TEST(HeadingKeeper, ZeroIntegralGainIsTheSpecKeeperAndBadGainsAreRefused) {
+  HeadingKeeperParams p;
+  HeadingKeeperState s;
+  keep_heading(p, 0.0, kNoTarget, {}, s);
+  for (int t = 0; t < 50; ++t) keep_heading(p, -0.1, kNoTarget, {}, s);
+  EXPECT_NEAR(keep_heading(p, -0.1, kNoTarget, {}, s).i3, -1.0 + 4.5 * 0.1, 1e-12);
+  p.integral_gain = -0.1;
+  EXPECT_THROW(p.validate("heading"), InputError);
+  p.integral_gain = 2.0;
+  EXPECT_THROW(p.validate("heading"), InputError);
 }
 
 /// Peak-to-peak of a leg's TC and FTi signals in steady walking at a constant yaw error.

@@ -1,9 +1,11 @@
 // World behaviour: standing load, sensors, determinism, start randomisation, instability.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "neurohex/sim/sensors.hpp"
 #include "neurohex/sim/world.hpp"
 
 namespace neurohex::sim {
@@ -187,6 +189,50 @@ TEST(World, ServoSpeedIsLimited) {
   world.step(c);
   EXPECT_NEAR(before - world.servo_targets()[j], p.robot.max_joint_speed_rad_s * kControlStepS,
               1e-9);
+}
+
+TEST(World, MeanFootForceIsTheLastForceWithOneSubstepAndSmoothsBouncesWithMore) {
+  WorldParams one;
+  one.robot.substeps = 1;
+  World single(one);
+  single.reset(3);
+  single.step(single.stand_command());
+  EXPECT_EQ(single.foot_forces_mean_n(), single.foot_forces_n()) << "one substep: mean = last";
+
+  WorldParams p;  // default substeps: walk a leg through swing and touch-down
+  p.sensors.noise_sigma = 0.0;
+  World world(p);
+  world.reset(3);
+  MotorCommand c = world.stand_command();
+  const int ctr = joint_index(Leg::R2, LegJoint::CTr);
+  double largest_difference = 0.0;
+  for (int t = 0; t < 60; ++t) {
+    c.target_rad[ctr] = (t / 10) % 2 == 0 ? 1.0 : world.stand_command().target_rad[ctr];
+    world.step(c);
+    const auto mean = world.foot_forces_mean_n();
+    const auto last = world.foot_forces_n();
+    for (int i = 0; i < kLegCount; ++i) {
+      EXPECT_GE(mean[i], 0.0);
+      largest_difference = std::max(largest_difference, std::abs(mean[i] - last[i]));
+    }
+  }
+  EXPECT_GT(largest_difference, 0.5) << "landing and lifting: the period mean differs (N)";
+  const double weight = world.mass_kg() * 9.81;
+  for (int t = 0; t < 27; ++t) world.step(world.stand_command());
+  EXPECT_NEAR(sum(world.foot_forces_mean_n()) / weight, 1.0, 0.02) << "standing: mean = weight";
+}
+
+TEST(World, FootSignalUsesTheMeanForceWhenAsked) {
+  WorldParams p;
+  p.sensors.noise_sigma = 0.0;
+  p.sensors.foot_force_mean = true;
+  World world(p);
+  world.reset(3);
+  const SensorFrame s = world.step(world.stand_command());
+  const auto mean = world.foot_forces_mean_n();
+  for (int i = 0; i < kLegCount; ++i) {
+    EXPECT_DOUBLE_EQ(s.foot_contact[i], foot_contact_signal(mean[i], world.reference_force_n()));
+  }
 }
 
 }  // namespace

@@ -16,6 +16,8 @@ namespace neurohex::cpg {
 struct HeadingKeeperParams {
   bool enabled = true;  ///< on by default (issue 3)
   double gain = 4.5;    ///< per radian of yaw error (SPEC §2.5: 4.5)
+  /// Integral gain per radian·step of accumulated yaw error; 0 = the SPEC's P keeper.
+  double integral_gain = 0.0;
 
   void validate(std::string_view where) const;
 
@@ -23,12 +25,14 @@ struct HeadingKeeperParams {
   void visit_fields(V& v) {
     v("enabled", enabled);
     v("gain", gain);
+    v("integral_gain", integral_gain);
   }
 };
 
 struct HeadingKeeperState {
-  bool has_target = false;  ///< target latched yet
-  double target_rad = 0.0;  ///< heading to keep
+  bool has_target = false;    ///< target latched yet
+  double target_rad = 0.0;    ///< heading to keep
+  double integral_rad = 0.0;  ///< Σ yaw error (rad·steps), clamped against wind-up
 };
 
 /// Steering inputs of one step.

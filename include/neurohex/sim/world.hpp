@@ -146,8 +146,11 @@ class World {
   double mass_kg() const { return mass_kg_; }
   /// F_ref = m·g/6 (N), the load that reads as foot contact 1.
   double reference_force_n() const { return reference_force_n_; }
-  /// Raw touch-sensor normal force of each foot (N), noise-free.
+  /// Raw touch-sensor normal force of each foot (N) at the last substep, noise-free.
   std::array<double, kLegCount> foot_forces_n() const;
+  /// Mean touch-sensor force of each foot (N) over the last control step's substeps (the last
+  /// substep's value right after reset), noise-free.
+  std::array<double, kLegCount> foot_forces_mean_n() const;
   /// Raw rangefinder distance (m) of sensor i (0 left, 1 right); −1 = nothing hit.
   double range_distance_m(int sensor) const;
   /// Σ|τ·ω|·dt over all joints and substeps since reset (J).
@@ -186,6 +189,8 @@ class World {
   std::array<int, kLegCount> foot_geom_{};
   std::array<int, kRangeSensorCount> range_adr_{};
   std::array<double, kJointCount> servo_target_{};
+  std::array<double, kLegCount> foot_force_sum_{};  ///< Σ touch force over this step's substeps
+  int foot_force_count_ = 0;
   std::array<int, mjNWARNING> warnings_seen_{};
   int rear_body_ = 1;
   double mass_kg_ = 0.0;
