@@ -49,6 +49,8 @@ void AdaptiveAgent::reset(std::uint64_t) {
 MotorCommand AdaptiveAgent::step(const SensorFrame& frame) {
   const MotorCommand command = controller_->step(frame);
   const auto& t = controller_->telemetry();
+  const cpg::Steering& steering = controller_->cpg_output().steering;
+  report_.steering = {steering.i3, steering.i4};
   for (std::size_t i = 0; i < kLegCount; ++i) {
     const auto& leg = t.legs[i];
     report_.stance[i] = leg.stance;

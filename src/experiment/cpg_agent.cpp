@@ -24,6 +24,7 @@ MotorCommand CpgAgent::step(const SensorFrame& frame) {
   input_.yaw_rad = frame.yaw_rad;
   const cpg::CpgOutput& out = cpg_.step(input_);
   report_.stance = out.stance;
+  report_.steering = {out.steering.i3, out.steering.i4};
   return out.command;
 }
 

@@ -15,7 +15,7 @@ std::string header(const std::string& extra) {
   for (int i = 0; i < kJointCount; ++i) h += ",angle." + joint_name(i);
   for (const Leg leg : kAllLegs) h += ",contact." + std::string(leg_name(leg));
   for (const Leg leg : kAllLegs) h += ",stance." + std::string(leg_name(leg));
-  h += ",range.left,range.right,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg";
+  h += ",range.left,range.right,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg,steer.I3,steer.I4";
   h += extra;
   h += '\n';
   return h;
@@ -40,6 +40,8 @@ void SeriesLog::add(long step, const MotorCommand& command, const SensorFrame& f
                  frame.range[1], pose.com_m[0], pose.com_m[1], pose.com_m[2],
                  sim::rad_to_deg(pose.roll_rad), sim::rad_to_deg(pose.pitch_rad),
                  sim::rad_to_deg(pose.yaw_rad));
+  const std::array<double, 2> steering = agent ? agent->report().steering : AgentReport{}.steering;
+  fmt::format_to(out, ",{:.5f},{:.5f}", steering[0], steering[1]);
   if (agent) agent->append_csv(text_);
   text_ += '\n';
   ++rows_;

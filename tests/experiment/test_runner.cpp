@@ -2,11 +2,13 @@
 // contact agreement meter.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 #include "neurohex/core/series_io.hpp"
 #include "neurohex/experiment/runner.hpp"
@@ -102,6 +104,28 @@ TEST(Runner, WritesConfigSeriesAndSummaryThatReproduceTheRun) {
   const RunResult r2 = run_scenario(again);
   EXPECT_EQ(r2.metrics.rear_com_final_m, r.metrics.rear_com_final_m);
   std::filesystem::remove_all(dir);
+}
+
+TEST(Runner, SeriesLogsTheHeadingKeepersSteering) {
+  RunConfig c = short_config(sim::TerrainKind::Flat, 400);
+  c.gait = "tetrapod";  // chiral: the keeper has to steer within a few strides
+  const RunResult r = run_scenario(c);
+  const std::string& csv = r.series_csv;
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_NE(header.find(",yaw_deg,steer.I3,steer.I4"), std::string::npos);
+  // The last row's I3, I4: one side raised above −1 (steering), the other at −1.
+  const std::size_t last = csv.rfind('\n', csv.size() - 2) + 1;
+  std::vector<double> row;
+  std::stringstream line(csv.substr(last));
+  for (std::string cell; std::getline(line, cell, ',');) row.push_back(std::stod(cell));
+  const auto col = [&](const std::string& name) {
+    const std::string before = header.substr(0, header.find("," + name + ","));
+    return static_cast<std::size_t>(std::count(before.begin(), before.end(), ',') + 1);
+  };
+  const double i3 = row[col("steer.I3")];
+  const double i4 = row[col("steer.I4")];
+  EXPECT_GT(std::max(i3, i4), -0.99) << "the keeper steers";
+  EXPECT_EQ(std::min(i3, i4), -1.0) << "only one side is raised";
 }
 
 class NanAgent final : public Agent {

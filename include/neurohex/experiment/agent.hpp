@@ -17,6 +17,8 @@ namespace neurohex::experiment {
 struct AgentReport {
   bool has_stance = false;               ///< true if `stance` is meaningful
   std::array<bool, kLegCount> stance{};  ///< commanded stance (true) / swing per leg
+  /// VRN inputs I3 (left), I4 (right) the heading keeper set this step (−1, −1 = straight).
+  std::array<double, 2> steering{-1.0, -1.0};
 };
 
 /// A controller driven by the runner.
