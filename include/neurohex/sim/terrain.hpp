@@ -52,12 +52,14 @@ struct TerrainParams {
   double stairs_tread_m = 0.25;   ///< SPEC §6
   double stairs_landing_m = 1.0;  ///< SPEC §6
   // uneven
-  double uneven_relief_m = 0.03;    ///< SPEC §6: heights within ±relief
-  double uneven_length_m = 2.0;     ///< SPEC §6: a 2 m patch
-  double uneven_cell_m = 0.05;      ///< SPEC §6: cell size
-  double uneven_smoothing_m = 0.1;  ///< SPEC §6: smoothed over ≈ 0.1 m (box filter width)
-  double uneven_fade_m = 0.1;       ///< heights fade to 0 within this distance of the border
-  double uneven_base_m = 0.1;       ///< thickness of the ground boxes around the patch
+  double uneven_relief_m = 0.03;  ///< SPEC §6: heights within ±relief
+  double uneven_length_m = 2.0;   ///< SPEC §6: a 2 m patch
+  double uneven_cell_m = 0.05;    ///< SPEC §6: cell size
+  /// SPEC §6: smoothed over ≈ 0.1 m. A box filter of radius r = round(w / (2·cell)) cells, so
+  /// with 5 cm cells 0 ≤ w < 0.05 is no smoothing and 0.05 ≤ w < 0.15 all give r = 1 (3 cells).
+  double uneven_smoothing_m = 0.1;
+  double uneven_fade_m = 0.1;  ///< heights fade to 0 within this distance of the border
+  double uneven_base_m = 0.1;  ///< thickness of the ground boxes around the patch
 
   /// Throws InputError naming the key and its allowed range.
   void validate(std::string_view where) const;
