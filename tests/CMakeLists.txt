@@ -18,3 +18,11 @@ foreach(layer core reservoir cpg sim render control experiment sweep integration
     add_subdirectory(${layer})
   endif()
 endforeach()
+
+# Every C++ file is clang-formatted (the repo's .clang-format), so a change that is not fails CI.
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME clang_format_check
+           COMMAND sh -c "find apps bench fuzz include python src tests \\( -name '*.cpp' -o -name '*.hpp' \\) -print0 | xargs -0 '${CLANG_FORMAT}' --dry-run -Werror"
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endif()

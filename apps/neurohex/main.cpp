@@ -56,15 +56,18 @@ void check_command_names(CLI::App& app, int argc, const char* const* argv) {
 }
 }  // namespace
 
-void set_exit_code(int code) { g_exit_code = code; }
-int exit_code() { return g_exit_code; }
+void set_exit_code(int code) {
+  g_exit_code = code;
+}
+int exit_code() {
+  return g_exit_code;
+}
 
 }  // namespace neurohex::cli
 
 int main(int argc, char** argv) {
   using namespace neurohex;
-  CLI::App app{
-      "neurohex: a hexapod that walks with a CPG, reservoir forward models and reflexes"};
+  CLI::App app{"neurohex: a hexapod that walks with a CPG, reservoir forward models and reflexes"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "neurohex 0.1.0");
   for (const auto& factory : cli::command_factories()) factory(app);

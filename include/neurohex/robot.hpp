@@ -43,13 +43,25 @@ inline constexpr std::array<Leg, kLegCount> kAllLegs = {Leg::R1, Leg::R2, Leg::R
 constexpr int joint_index(Leg leg, LegJoint joint) {
   return static_cast<int>(leg) * kJointsPerLeg + static_cast<int>(joint);
 }
-constexpr int leg_index(Leg leg) { return static_cast<int>(leg); }
-constexpr bool is_left(Leg leg) { return static_cast<int>(leg) >= 3; }
+constexpr int leg_index(Leg leg) {
+  return static_cast<int>(leg);
+}
+constexpr bool is_left(Leg leg) {
+  return static_cast<int>(leg) >= 3;
+}
 /// 0 = front, 1 = middle, 2 = hind.
-constexpr int leg_position(Leg leg) { return static_cast<int>(leg) % 3; }
-constexpr bool is_front(Leg leg) { return leg_position(leg) == 0; }
-constexpr bool is_middle(Leg leg) { return leg_position(leg) == 1; }
-constexpr bool is_hind(Leg leg) { return leg_position(leg) == 2; }
+constexpr int leg_position(Leg leg) {
+  return static_cast<int>(leg) % 3;
+}
+constexpr bool is_front(Leg leg) {
+  return leg_position(leg) == 0;
+}
+constexpr bool is_middle(Leg leg) {
+  return leg_position(leg) == 1;
+}
+constexpr bool is_hind(Leg leg) {
+  return leg_position(leg) == 2;
+}
 
 /// "R1" … "L3".
 std::string_view leg_name(Leg leg);

@@ -23,8 +23,8 @@ void Reader::finish() const {
   for (const auto& item : node_) {
     const auto key = mapping_key(item.first, where_);
     if (std::find(known_.begin(), known_.end(), key) == known_.end()) {
-      throw InputError(fmt::format("{}: unknown key '{}'; valid keys: {}", where_, key,
-                                   join_names(known_)));
+      throw InputError(
+          fmt::format("{}: unknown key '{}'; valid keys: {}", where_, key, join_names(known_)));
     }
   }
 }
@@ -33,8 +33,8 @@ void Reader::finish() const {
 
 std::string mapping_key(const YAML::Node& key, std::string_view where) {
   if (!key.IsScalar() && !key.IsNull()) {
-    throw InputError(fmt::format("{}:{}:{}: a key must be plain text, not a list or mapping",
-                                 where, key.Mark().line + 1, key.Mark().column + 1));
+    throw InputError(fmt::format("{}:{}:{}: a key must be plain text, not a list or mapping", where,
+                                 key.Mark().line + 1, key.Mark().column + 1));
   }
   return key.as<std::string>();
 }

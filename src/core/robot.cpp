@@ -3,12 +3,13 @@
 namespace neurohex {
 
 namespace {
-constexpr std::array<std::string_view, kLegCount> kLegNames = {"R1", "R2", "R3",
-                                                               "L1", "L2", "L3"};
+constexpr std::array<std::string_view, kLegCount> kLegNames = {"R1", "R2", "R3", "L1", "L2", "L3"};
 constexpr std::array<std::string_view, kJointsPerLeg> kJointNames = {"TC", "CTr", "FTi"};
 }  // namespace
 
-std::string_view leg_name(Leg leg) { return kLegNames[static_cast<std::size_t>(leg)]; }
+std::string_view leg_name(Leg leg) {
+  return kLegNames[static_cast<std::size_t>(leg)];
+}
 
 std::string_view leg_joint_name(LegJoint joint) {
   return kJointNames[static_cast<std::size_t>(joint)];

@@ -27,8 +27,7 @@ void require_in(std::string_view where, std::string_view key, double value, doub
                                format_interval(lo, hi, bounds)));
 }
 
-void require_at_least(std::string_view where, std::string_view key, long long value,
-                      long long lo) {
+void require_at_least(std::string_view where, std::string_view key, long long value, long long lo) {
   if (value >= lo) return;
   throw InputError(fmt::format("{}: {} = {} must be at least {}", where, key, value, lo));
 }

@@ -8,7 +8,9 @@ namespace {
 enum class Color { Red, Green };
 constexpr std::array<std::pair<Color, std::string_view>, 2> kColorNames = {
     {{Color::Red, "red"}, {Color::Green, "green"}}};
-std::span<const std::pair<Color, std::string_view>> enum_names(Color) { return kColorNames; }
+std::span<const std::pair<Color, std::string_view>> enum_names(Color) {
+  return kColorNames;
+}
 
 struct Inner {
   double gain = 1.0;
@@ -38,8 +40,7 @@ struct Example {
 
 TEST(Config, ReadsPresentKeysAndKeepsDefaults) {
   Example e;
-  load_params(YAML::Load("size: 50\ncolor: green\ninner: {gain: 2.5}\npair: [3, 4]"), "t.yaml",
-              e);
+  load_params(YAML::Load("size: 50\ncolor: green\ninner: {gain: 2.5}\npair: [3, 4]"), "t.yaml", e);
   EXPECT_EQ(e.size, 50);
   EXPECT_DOUBLE_EQ(e.leak, 0.9);
   EXPECT_EQ(e.color, Color::Green);

@@ -45,10 +45,14 @@ struct ProbeVisitor {
 };
 
 template <class T>
-concept HasFields = requires(T& t, ProbeVisitor& v) { t.visit_fields(v); };
+concept HasFields = requires(T& t, ProbeVisitor& v) {
+  t.visit_fields(v);
+};
 
 template <class E>
-concept NamedEnum = std::is_enum_v<E> && requires(E e) { enum_names(e); };
+concept NamedEnum = std::is_enum_v<E> && requires(E e) {
+  enum_names(e);
+};
 
 std::string join_names(const std::vector<std::string>& names);
 [[noreturn]] void fail(std::string_view where, std::string_view key, std::string_view what);

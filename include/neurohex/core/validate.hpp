@@ -20,8 +20,7 @@ void require_in(std::string_view where, std::string_view key, double value, doub
                 Bounds bounds = Bounds::Closed);
 
 /// Throws InputError unless value ≥ lo (integers).
-void require_at_least(std::string_view where, std::string_view key, long long value,
-                      long long lo);
+void require_at_least(std::string_view where, std::string_view key, long long value, long long lo);
 
 /// Throws InputError unless value is finite and > 0.
 void require_positive(std::string_view where, std::string_view key, double value);
