@@ -24,6 +24,7 @@ struct TrainArgs {
   long long seed = 1;
   std::string config;
   bool json = false;
+  bool walk_on = false;
 };
 
 experiment::TrainConfig build(const TrainArgs& a) {
@@ -43,6 +44,7 @@ experiment::TrainConfig build(const TrainArgs& a) {
   c.eval_steps = a.eval_steps;
   c.transition_steps = a.transition_steps;
   c.seed = a.seed;
+  c.restart_each_gait = !a.walk_on;
   c.validate(a.config.empty() ? "train" : a.config);
   return c;
 }
@@ -87,6 +89,8 @@ Registration reg{[](CLI::App& app) {
   sub->add_option("--seed", a->seed, "seed of the reservoirs and the world")
       ->check(CLI::Range(0LL, 9'000'000'000'000'000'000LL));
   sub->add_option("--config", a->config, "YAML config (world and agent sections, as for run)");
+  sub->add_flag("--walk-on", a->walk_on,
+                "walk from one gait block into the next instead of starting each from rest");
   sub->add_flag("--json", a->json, "print the training log as JSON");
   sub->callback([a] { train(*a); });
 }};

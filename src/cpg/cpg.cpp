@@ -70,8 +70,8 @@ CpgOutput cpg_step(const CpgParams& params, CpgState& state, const CpgInput& inp
   const double p1 = pcpg_step(params.pcpg, o[1], state.pcpg[1]);
   psn_step(params.psn, p0, p1, input.i2, state.psn);
   const auto& n = state.psn.n;
-  out.steering = keep_heading(params.heading, input.yaw_rad, input.heading_target_rad,
-                              input.steering, state.heading);
+  out.steering = keep_heading(params.heading.at_mi(input.mi), input.yaw_rad,
+                              input.heading_target_rad, input.steering, state.heading);
   const double v_left = vrn_output(params.vrn, n[11], out.steering.i3);
   const double v_right = vrn_output(params.vrn, n[11], out.steering.i4);
   const PremotorSignals premotor = premotor_signals(params.premotor, n[10], n[11], v_left, v_right);

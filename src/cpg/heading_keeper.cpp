@@ -18,8 +18,41 @@ constexpr double kMaxIntegralCorrection = kSteerMax - kSteerMin;
 }  // namespace
 
 void HeadingKeeperParams::validate(std::string_view where) const {
+  HeadingGains{gain, integral_gain}.validate(where);
+}
+
+void HeadingGains::validate(std::string_view where) const {
   require_in(std::string(where), "gain", gain, 0.0, std::numeric_limits<double>::max());
   require_in(std::string(where), "integral_gain", integral_gain, 0.0, 1.0);
+}
+
+void HeadingSchedule::validate(std::string_view where) const {
+  for (const auto& [gait, name] : enum_names(Gait{})) {
+    gains(gait).validate(std::string(where) + "." + std::string(name));
+  }
+}
+
+const HeadingGains& HeadingSchedule::gains(Gait gait) const {
+  switch (gait) {
+    case Gait::Wave:
+      return wave;
+    case Gait::Tetrapod:
+      return tetrapod;
+    case Gait::Caterpillar:
+      return caterpillar;
+    case Gait::Tripod:
+      break;
+  }
+  return tripod;
+}
+
+HeadingKeeperParams HeadingSchedule::at_mi(double mi) const {
+  Gait nearest = Gait::Wave;
+  for (const auto& [gait, name] : enum_names(Gait{})) {
+    if (std::abs(gait_mi(gait) - mi) < std::abs(gait_mi(nearest) - mi)) nearest = gait;
+  }
+  const HeadingGains& g = gains(nearest);
+  return HeadingKeeperParams{enabled, g.gain, g.integral_gain};
 }
 
 double wrap_angle(double rad) {

@@ -24,20 +24,31 @@ using Snapshot = std::array<Eigen::MatrixXd, kLegCount>;
 /// The robot, its controller and the current frame, walking.
 struct Walk {
   sim::World& world;
-  control::Controller& controller;
+  std::unique_ptr<control::Controller> controller;
   SensorFrame frame;
   long step = 0;
 
   template <class OnStep>
   void steps(long n, OnStep&& on_step) {
     for (long i = 0; i < n; ++i) {
-      frame = world.step(controller.step(frame));
+      frame = world.step(controller->step(frame));
       ++step;
       on_step();
     }
   }
   void steps(long n) {
     steps(n, [] {});
+  }
+  /// Puts the robot back at rest (a new start drawn from `seed`) with a fresh CPG and heading
+  /// keeper in `gait`, keeping the forward models' weights: the state a run starts from.
+  void restart(cpg::Gait gait, std::uint64_t seed) {
+    const bool learning = controller->models()[0].learning();
+    auto models = std::move(controller->models());
+    for (auto& m : models) m.reset_state();
+    controller =
+        std::make_unique<control::Controller>(controller->params(), gait, std::move(models));
+    controller->set_learning(learning);
+    frame = world.reset(seed);
   }
 };
 
@@ -72,11 +83,11 @@ std::string weights_header(const control::Controller& c) {
 }
 
 std::array<double, kLegCount> evaluate(Walk& walk, const TrainConfig& config, cpg::Gait gait) {
-  walk.controller.set_gait(gait);
+  walk.controller->set_gait(gait);
   walk.steps(config.transition_steps);
   std::array<PredictionStats, kLegCount> stats{};
   walk.steps(config.eval_steps, [&] {
-    const auto& t = walk.controller.telemetry();
+    const auto& t = walk.controller->telemetry();
     for (std::size_t i = 0; i < kLegCount; ++i)
       stats[i].add(t.legs[i].fm.target, t.legs[i].fm.prediction);
   });
@@ -156,48 +167,55 @@ TrainResult train_forward_models(const TrainConfig& config, bool progress) {
                                           ? reservoir::ReadoutMode::PaperSum
                                           : reservoir::ReadoutMode::Gated;
   const auto seed = static_cast<std::uint64_t>(config.seed);
-  auto controller = std::make_unique<control::Controller>(cp, control::kTrainedGaits[0], seed);
-  Walk walk{world, *controller, world.reset(seed)};
+  Walk walk{world, std::make_unique<control::Controller>(cp, control::kTrainedGaits[0], seed),
+            world.reset(seed)};
   TrainResult result;
-  result.weights_csv = weights_header(*controller);
+  result.weights_csv = weights_header(*walk.controller);
   const long total = static_cast<long>(control::kTrainedGaits.size()) *
                      (config.steps_per_gait + 2 * config.transition_steps + config.eval_steps);
   ProgressBar bar("train", total, progress);
   std::vector<Snapshot> snapshots;
+  std::uint64_t block = 0;
+  const auto start_block = [&](cpg::Gait gait) {
+    if (config.restart_each_gait && block > 0) walk.restart(gait, seed + block);
+    ++block;
+  };
   for (const auto gait : control::kTrainedGaits) {
-    controller->set_gait(gait);
-    controller->set_learning(false);
+    start_block(gait);
+    walk.controller->set_gait(gait);
+    walk.controller->set_learning(false);
     walk.steps(config.transition_steps, [&] { bar.update(walk.step); });
-    controller->set_learning(true);
+    walk.controller->set_learning(true);
     walk.steps(config.steps_per_gait, [&] {
       bar.update(walk.step);
       if (walk.step % config.weight_log_every == 0)
-        log_weights(result.weights_csv, *controller, walk.step, gait);
+        log_weights(result.weights_csv, *walk.controller, walk.step, gait);
     });
-    snapshots.push_back(readouts(*controller));
+    snapshots.push_back(readouts(*walk.controller));
   }
-  controller->set_learning(false);
+  walk.controller->set_learning(false);
+  const auto measure = [&](cpg::Gait gait) {
+    start_block(gait);
+    return evaluate(walk, config, gait);
+  };
   if (config.protocol == TrainProtocol::Paper) {
-    for (const auto gait : control::kTrainedGaits) {
-      result.nrmse_unrecalled.push_back(evaluate(walk, config, gait));
-    }
-    const Snapshot final_readout = readouts(*controller);
+    for (const auto gait : control::kTrainedGaits) result.nrmse_unrecalled.push_back(measure(gait));
+    const Snapshot final_readout = readouts(*walk.controller);
     for (std::size_t g = 0; g < snapshots.size(); ++g) {
-      set_readouts(*controller, snapshots[g]);  // recall the stored weights of this gait
-      result.nrmse.push_back(evaluate(walk, config, control::kTrainedGaits[g]));
+      set_readouts(*walk.controller, snapshots[g]);  // recall the stored weights of this gait
+      result.nrmse.push_back(measure(control::kTrainedGaits[g]));
     }
-    set_readouts(*controller, final_readout);
-    auto folded = fold_paper_readouts(*controller, snapshots);
+    set_readouts(*walk.controller, final_readout);
+    auto folded = fold_paper_readouts(*walk.controller, snapshots);
     cp.forward_model.esn.readout.mode = reservoir::ReadoutMode::Gated;
-    controller = std::make_unique<control::Controller>(
+    walk.controller = std::make_unique<control::Controller>(
         cp, control::kTrainedGaits[0],
         control::forward_models(cp.forward_model, std::move(folded)));
   } else {
-    for (const auto gait : control::kTrainedGaits)
-      result.nrmse.push_back(evaluate(walk, config, gait));
+    for (const auto gait : control::kTrainedGaits) result.nrmse.push_back(measure(gait));
   }
   bar.finish();
-  result.controller = std::move(controller);
+  result.controller = std::move(walk.controller);
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   result.log = {
       {"protocol", std::string(kProtocolNames[config.protocol == TrainProtocol::Paper].second)},
@@ -205,6 +223,7 @@ TrainResult train_forward_models(const TrainConfig& config, bool progress) {
       {"steps_per_gait", config.steps_per_gait},
       {"eval_steps", config.eval_steps},
       {"transition_steps", config.transition_steps},
+      {"restart_each_gait", config.restart_each_gait},
       {"gaits", {"wave", "tetrapod", "caterpillar"}},
       {"nrmse", nrmse_json(result.nrmse)},
       {"wall_time_s", result.wall_time_s},

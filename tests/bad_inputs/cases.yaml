@@ -365,12 +365,19 @@ cases:
     stderr: "moon"
 
   - id: config-heading-integral-gain
-    about: "agent.cpg.heading.integral_gain: 3 (allowed: [0, 1])"
+    about: "agent.cpg.heading.tetrapod.integral_gain: 3 (allowed: [0, 1])"
     setup:
-      - {write: c.yaml, text: "agent:\n  cpg:\n    heading:\n      integral_gain: 3\n"}
+      - {write: c.yaml, text: "agent:\n  cpg:\n    heading:\n      tetrapod:\n        integral_gain: 3\n"}
     argv: [run, --no-adaptation, --steps, "2", --config, c.yaml, --out, out]
     exit: 2
-    stderr: "c.yaml.agent.cpg.heading: integral_gain = 3 is outside the allowed range [0, 1]"
+    stderr: "c.yaml.agent.cpg.heading.tetrapod: integral_gain = 3 is outside the allowed range [0, 1]"
+  - id: config-heading-old-gain-key
+    about: "agent.cpg.heading.gain (the gains are per gait now: heading.<gait>.gain)"
+    setup:
+      - {write: c.yaml, text: "agent:\n  cpg:\n    heading:\n      gain: 2\n"}
+    argv: [run, --no-adaptation, --steps, "2", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "gain"
   - id: config-foot-force-mean-not-bool
     about: "world.sensors.foot_force_mean: maybe"
     setup:

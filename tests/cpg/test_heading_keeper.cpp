@@ -73,7 +73,9 @@ TEST(HeadingKeeper, ZeroIntegralGainIsTheSpecKeeperAndBadGainsAreRefused) {
 
 /// Peak-to-peak of a leg's TC and FTi signals in steady walking at a constant yaw error.
 std::pair<double, double> spans(double yaw, Leg leg) {
-  Cpg cpg(CpgParams{}, 0.06);
+  CpgParams params;
+  params.heading.tetrapod = HeadingGains{};  // the SPEC's P keeper (4.5)
+  Cpg cpg(params, 0.06);
   CpgInput in;
   in.mi = 0.06;
   in.heading_target_rad = 0.0;
@@ -101,6 +103,44 @@ TEST(HeadingKeeper, SlowsTheSideItSteersToward) {
   EXPECT_NEAR(small_left.second, straight_left.second * (1.0 - 4.5 * 0.1), 1e-9);
   EXPECT_LT(large_left.first, 0.8 * straight_left.first);
   EXPECT_EQ(spans(-0.2, Leg::R3), spans(0.0, Leg::R3));
+}
+
+TEST(HeadingSchedule, EachGaitHasItsGainsAndAnMiUsesTheNearestPreset) {
+  const HeadingSchedule h;
+  EXPECT_EQ(h.at_mi(gait_mi(Gait::Wave)).gain, 4.5);
+  EXPECT_EQ(h.at_mi(gait_mi(Gait::Caterpillar)).gain, 4.5);
+  EXPECT_EQ(h.at_mi(gait_mi(Gait::Caterpillar)).integral_gain, 0.0);
+  EXPECT_EQ(h.at_mi(gait_mi(Gait::Tetrapod)).gain, 1.0) << "tetrapod: the PI keeper";
+  EXPECT_EQ(h.at_mi(gait_mi(Gait::Tetrapod)).integral_gain, 0.005);
+  EXPECT_EQ(h.at_mi(0.065).integral_gain, 0.005) << "0.065 is nearest tetrapod (0.06)";
+  EXPECT_EQ(h.at_mi(0.08).integral_gain, 0.0) << "0.08 is nearest caterpillar (0.09)";
+  HeadingSchedule off = h;
+  off.enabled = false;
+  EXPECT_FALSE(off.at_mi(0.06).enabled);
+}
+
+TEST(HeadingSchedule, TheCpgSteersWithTheGainsOfItsGait) {
+  for (const auto& [mi, gain] : {std::pair{0.06, 1.0}, std::pair{0.09, 4.5}}) {
+    Cpg cpg(CpgParams{}, mi);
+    CpgInput in;
+    in.mi = mi;
+    in.heading_target_rad = 0.0;
+    in.yaw_rad = -0.1;  // turned right: raise I3
+    const double i3 = cpg.step(in).steering.i3;
+    const double integral = mi == 0.06 ? 0.005 * 0.1 : 0.0;
+    EXPECT_NEAR(i3, -1.0 + gain * 0.1 + integral, 1e-12) << "MI " << mi;
+  }
+}
+
+TEST(HeadingSchedule, ABadGainNamesItsGait) {
+  HeadingSchedule h;
+  h.caterpillar.integral_gain = 3.0;
+  try {
+    h.validate("cpg.heading");
+    FAIL() << "accepted integral_gain 3";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cpg.heading.caterpillar"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -125,5 +125,8 @@ joints:
   elevation_fti: 0.80000000000000004
 heading:
   enabled: true
-  gain: 4.5
+  wave: {gain: 4.5, integral_gain: 0}
+  tetrapod: {gain: 1, integral_gain: 0.005}
+  caterpillar: {gain: 4.5, integral_gain: 0}
+  tripod: {gain: 4.5, integral_gain: 0}
 mi_slew_per_step: 0.001

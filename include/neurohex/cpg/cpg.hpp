@@ -58,7 +58,7 @@ struct CpgParams {
   PremotorParams premotor;
   LegCoordinationParams legs;
   JointMapParams joints;
-  HeadingKeeperParams heading;
+  HeadingSchedule heading;
   /// Largest change of the effective MI per control step when the requested MI changes
   /// [choose: measured smooth in tests/cpg/test_gait_change.cpp; docs/cpg.md]. 0 = jump at once.
   double mi_slew_per_step = 0.001;

@@ -9,10 +9,16 @@
 ///
 /// Raising a side's input shrinks that side's TC amplitude, so the robot turns toward it.
 /// The target is the first yaw seen after reset, unless the caller gives one.
+///
+/// The gains are scheduled on the gait (HeadingSchedule): each preset has its own, and the CPG
+/// uses the preset whose MI is nearest the requested MI.
 #include <string_view>
+
+#include "neurohex/cpg/gait.hpp"
 
 namespace neurohex::cpg {
 
+/// One keeper law: P (SPEC §2.5) or, with an integral gain, PI.
 struct HeadingKeeperParams {
   bool enabled = true;  ///< on by default (issue 3)
   double gain = 4.5;    ///< per radian of yaw error (SPEC §2.5: 4.5)
@@ -20,12 +26,48 @@ struct HeadingKeeperParams {
   double integral_gain = 0.0;
 
   void validate(std::string_view where) const;
+};
+
+/// The gains of one gait.
+struct HeadingGains {
+  double gain = 4.5;           ///< SPEC §2.5
+  double integral_gain = 0.0;  ///< 0 = the SPEC's P keeper
+
+  void validate(std::string_view where) const;
+
+  template <class V>
+  void visit_fields(V& v) {
+    v("gain", gain);
+    v("integral_gain", integral_gain);
+  }
+};
+
+/// The keeper of the CPG layer (the `heading` section of a config): on/off and the gains per
+/// gait. Only tetrapod departs from the SPEC [retuned, docs/results.md "Forward models"]:
+/// under the P keeper it holds ≈ 10° off course with a two-stride ±4° yaw limit cycle that
+/// modulates the right legs' stance load (its forward models: 0.31–0.39 NRMSE); a PI keeper
+/// with a low P gain removes both (0.12). Caterpillar keeps the P keeper: it has two straight-
+/// walking steering states, the P keeper's strong first correction reaches the same one from
+/// every start, and the gap crossing is tuned on it.
+struct HeadingSchedule {
+  bool enabled = true;  ///< on by default (issue 3)
+  HeadingGains wave{};
+  HeadingGains tetrapod{1.0, 0.005};
+  HeadingGains caterpillar{};
+  HeadingGains tripod{};
+
+  void validate(std::string_view where) const;
+  const HeadingGains& gains(Gait gait) const;
+  /// The law for a CPG running at `mi`: the gains of the preset nearest to it.
+  HeadingKeeperParams at_mi(double mi) const;
 
   template <class V>
   void visit_fields(V& v) {
     v("enabled", enabled);
-    v("gain", gain);
-    v("integral_gain", integral_gain);
+    v("wave", wave);
+    v("tetrapod", tetrapod);
+    v("caterpillar", caterpillar);
+    v("tripod", tripod);
   }
 };
 

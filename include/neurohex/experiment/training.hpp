@@ -35,6 +35,11 @@ struct TrainConfig {
   /// After a gait change, walk this long without learning or scoring: the foot-load pattern
   /// settles only ~300–500 steps after a change (measured; the heading keeper re-steers).
   long transition_steps = 500;
+  /// Start every learning and measuring block from rest (a fresh start pose, CPG and heading
+  /// keeper; the weights are kept), as a run starts, instead of walking on from the last gait.
+  /// [choose] A run starts from rest, and the chiral gaits' steering state depends on the gait
+  /// walked before: caterpillar's worst leg 0.26 walking on against 0.23 from rest (seed 1).
+  bool restart_each_gait = true;
   long weight_log_every = 10;  ///< Fig. 4 sampling of R1's readout weights (steps)
   long long seed = 1;
   sim::WorldParams world;  ///< flat ground

@@ -26,11 +26,12 @@ struct SensorParams {
   double range_pitch_deg = 6.0;   ///< [choose] downward pitch, see the file comment
   double range_y_m = 0.025;       ///< lateral offset of each sensor on the front face
   double touch_site_scale = 1.5;  ///< touch site radius / foot radius (contains the contact point)
-  /// true: the foot force is the mean over the control period's physics substeps (the
-  /// anti-aliasing a sampled force sensor has); false (default, as so far): the last
-  /// substep's instantaneous value, which also catches millisecond contact bounces. The mean
-  /// lowers the forward models' flat-ground NRMSE (docs/results.md) but is not yet the default.
-  bool foot_force_mean = false;
+  /// true (default): the foot force is the mean over the control period's physics substeps
+  /// (the anti-aliasing a sampled force sensor has); false: the last substep's instantaneous
+  /// value, which also catches millisecond contact bounces. [choose] The mean lowers the
+  /// forward models' flat-ground NRMSE, caterpillar's worst leg 0.27 → 0.23 (seed 1, training
+  /// from rest; docs/results.md "Forward models").
+  bool foot_force_mean = true;
 
   /// Throws InputError naming the key and range.
   void validate(std::string_view where) const;
