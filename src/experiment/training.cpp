@@ -41,13 +41,12 @@ struct Walk {
   }
   /// Puts the robot back at rest (a new start drawn from `seed`) with a fresh CPG and heading
   /// keeper in `gait`, keeping the forward models' weights: the state a run starts from.
+  /// Learning is off afterwards, as in a controller built from trained models.
   void restart(cpg::Gait gait, std::uint64_t seed) {
-    const bool learning = controller->models()[0].learning();
     auto models = std::move(controller->models());
     for (auto& m : models) m.reset_state();
     controller =
         std::make_unique<control::Controller>(controller->params(), gait, std::move(models));
-    controller->set_learning(learning);
     frame = world.reset(seed);
   }
 };
