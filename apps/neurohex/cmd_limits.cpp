@@ -13,6 +13,7 @@
 #include "command.hpp"
 #include "neurohex/core/error.hpp"
 #include "neurohex/experiment/limits.hpp"
+#include "neurohex/experiment/weights_sensor_check.hpp"
 
 namespace neurohex::cli {
 namespace {
@@ -56,6 +57,7 @@ std::string limit_text(const std::optional<double>& m, double reference) {
 
 void run(const LimitsArgs& a) {
   const auto config = build(a);
+  experiment::warn_on_weights_sensor_mismatch(config.base.weights, config.base.world.sensors);
   const auto r = experiment::find_limits(config, true);
   if (a.json) {
     std::cout << r.to_json(config).dump(2) << "\n";

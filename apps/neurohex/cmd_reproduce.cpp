@@ -9,6 +9,7 @@
 #include "command.hpp"
 #include "neurohex/core/error.hpp"
 #include "neurohex/experiment/reproduce.hpp"
+#include "neurohex/experiment/weights_sensor_check.hpp"
 
 namespace neurohex::cli {
 namespace {
@@ -29,6 +30,7 @@ void run(const ReproduceArgs& a) {
   o.mode = a.smoke   ? experiment::ReproduceMode::Smoke
            : a.quick ? experiment::ReproduceMode::Quick
                      : experiment::ReproduceMode::Full;
+  experiment::warn_on_weights_sensor_mismatch(o.weights, sim::SensorParams{});
   const auto r = experiment::reproduce(o);
   fmt::print("wrote {}/report.md: {} figures, {} of {} claims hold, {:.0f} s\n", a.out, r.figures,
              r.claims_held, r.claims, r.wall_time_s);

@@ -23,6 +23,7 @@
 #include "neurohex/experiment/recorder.hpp"
 #include "neurohex/experiment/run_config.hpp"
 #include "neurohex/experiment/runner.hpp"
+#include "neurohex/experiment/weights_sensor_check.hpp"
 #include "neurohex/render/video_writer.hpp"
 
 namespace neurohex::cli {
@@ -171,6 +172,7 @@ void run(const RunOptionsCli& o) {
   options.stop_on_success = !o.keep_going;
   options.stop_on_flip = !o.keep_going;
   options.observer = recorder.get();
+  experiment::warn_on_weights_sensor_mismatch(config.weights, config.world.sensors);
   const experiment::RunResult result = experiment::run_scenario(config, options);
   experiment::write_run_outputs(dir, config, result);
   if (o.json) {

@@ -1,5 +1,6 @@
 add_library(neurohex_experiment
   cpg_agent.cpp
+  weights_sensor_check.cpp
   run_config.cpp
   contact_agreement.cpp
   metrics.cpp

@@ -12,6 +12,7 @@
 #include "neurohex/core/validate.hpp"
 #include "neurohex/experiment/adaptive_agent.hpp"
 #include "neurohex/experiment/progress.hpp"
+#include "neurohex/experiment/weights_sensor_check.hpp"
 
 namespace neurohex::experiment {
 
@@ -223,6 +224,7 @@ TrainResult train_forward_models(const TrainConfig& config, bool progress) {
       {"eval_steps", config.eval_steps},
       {"transition_steps", config.transition_steps},
       {"restart_each_gait", config.restart_each_gait},
+      {kFootForceMeanKey, config.world.sensors.foot_force_mean},
       {"gaits", {"wave", "tetrapod", "caterpillar"}},
       {"nrmse", nrmse_json(result.nrmse)},
       {"wall_time_s", result.wall_time_s},

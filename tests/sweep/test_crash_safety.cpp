@@ -50,9 +50,11 @@ constexpr int kSweepKills = 3;
 /// train and run are killed uniformly in [0, kLateFactor × their uninterrupted time], so that
 /// some kills land near the end, while the outputs are written (or after it).
 constexpr double kLateFactor = 1.1;
-/// A sweep is killed in [kSweepKillMin, kSweepKillMax] × its uninterrupted time: late enough
-/// that points finish in between (each start re-reads the spec and skips the done points),
-/// early enough that 3 kills leave work for the final resume, which must finish the grid.
+/// A sweep is killed in [kSweepKillMin, kSweepKillMax] × the uninterrupted time of the points
+/// still to do: late enough that points finish in between (each start re-reads the spec and
+/// skips the done points), early enough that 3 kills leave work for the final resume, which
+/// must finish the grid. (Scaled by the work left, so that a later attempt, with fewer points
+/// to do, is still killed rather than finishing first.)
 constexpr double kSweepKillMin = 0.25;
 constexpr double kSweepKillMax = 0.55;
 /// At least this many of the sweep's attempts must really be killed (not end by themselves).
@@ -438,12 +440,12 @@ TEST_F(CrashSafety, KilledAndResumedSweepGivesTheUninterruptedResults) {
                                     "--jobs", "2"};
   };
   const Seconds full = timed(args(dir / "whole"), "whole.log");
-  std::uniform_real_distribution<double> when(kSweepKillMin * full.count(),
-                                              kSweepKillMax * full.count());
+  std::uniform_real_distribution<double> when(kSweepKillMin, kSweepKillMax);
   const fs::path killed = dir / "killed";
   int kills = 0;
   for (int k = 0; k < kSweepKills; ++k) {
-    const double at = when(rng);
+    const double left = static_cast<double>(kSweepPoints - sweep_state(killed).first);
+    const double at = when(rng) * full.count() * left / static_cast<double>(kSweepPoints);
     CliProcess sweep(args(killed), dir / ("killed" + std::to_string(k) + ".log"));
     const auto code = sweep.kill_after(Seconds(at));
     kills += code ? 0 : 1;
