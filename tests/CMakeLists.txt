@@ -1,5 +1,10 @@
 include(GoogleTest)
 
+# Every test's temporary files go under this build tree (TMPDIR), so two build trees testing
+# at once (a developer's and a CI clone on the same machine) never share a scratch folder.
+set(NEUROHEX_TEST_TMPDIR "${CMAKE_BINARY_DIR}/test-tmp")
+file(MAKE_DIRECTORY "${NEUROHEX_TEST_TMPDIR}")
+
 # neurohex_add_test(NAME SOURCES... LIBS ...): one GoogleTest executable registered with CTest.
 function(neurohex_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
@@ -9,7 +14,8 @@ function(neurohex_add_test name)
     NEUROHEX_DEFAULT_DATA_DIR="${NEUROHEX_DATA_DIR}"
     NEUROHEX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     NEUROHEX_CLI="$<TARGET_FILE:neurohex>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 900 ENVIRONMENT "TMPDIR=${NEUROHEX_TEST_TMPDIR}")
 endfunction()
 
 foreach(layer core reservoir cpg sim render control experiment sweep integration fuzz_regressions

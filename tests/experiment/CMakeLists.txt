@@ -16,4 +16,5 @@ add_dependencies(test_reproduce neurohex)
 # 10⁵ control steps per terrain, each terrain its own CTest test (label soak).
 add_executable(test_terrain_soak test_terrain_soak.cpp)
 target_link_libraries(test_terrain_soak PRIVATE neurohex_experiment GTest::gtest GTest::gtest_main)
-gtest_discover_tests(test_terrain_soak DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS soak)
+gtest_discover_tests(test_terrain_soak DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS soak
+                     ENVIRONMENT "TMPDIR=${NEUROHEX_TEST_TMPDIR}")
