@@ -49,9 +49,10 @@ TEST(Training, EachGaitIsMeasuredFromRestExactlyAsARunStartsIt) {
   // Blocks: learn wave, tetrapod, caterpillar (0–2), then measure them (3–5); block k > 0
   // starts from the start pose of seed + k.
   const auto seed = static_cast<std::uint64_t>(config.seed);
+  const std::uint64_t learning_blocks = control::kTrainedGaits.size();
   for (std::size_t g = 0; g < control::kTrainedGaits.size(); ++g) {
-    const auto again =
-        from_rest(config, r.controller->models(), control::kTrainedGaits[g], seed + 3 + g);
+    const auto again = from_rest(config, r.controller->models(), control::kTrainedGaits[g],
+                                 seed + learning_blocks + g);
     for (std::size_t i = 0; i < kLegCount; ++i) {
       EXPECT_EQ(again[i], r.nrmse[g][i]) << "gait " << g << " leg " << i;
     }
