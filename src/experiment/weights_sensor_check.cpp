@@ -27,19 +27,19 @@ std::optional<std::string> weights_sensor_mismatch(const std::filesystem::path& 
   const auto meta = nlohmann::json::parse(meta_text, nullptr, false);
   const bool recorded =
       meta.is_object() && meta.contains(kFootForceMeanKey) && meta[kFootForceMeanKey].is_boolean();
-  const std::string retrain = fmt::format("retrain with `neurohex train --out {}`", path.string());
-  if (!recorded) {
-    return fmt::format(
-        "{}: these forward models do not say which foot-force reading they learned (written by an "
-        "older neurohex, whose default was {}); this run reads {}: {}",
-        path.string(), reading(false), reading(sensors.foot_force_mean), retrain);
-  }
-  const bool trained_mean = meta[kFootForceMeanKey].get<bool>();
+  // A file that does not say comes from a version whose only reading was the instantaneous one.
+  const bool trained_mean = recorded && meta[kFootForceMeanKey].get<bool>();
   if (trained_mean == sensors.foot_force_mean) return std::nullopt;
+  const std::string learned =
+      recorded ? fmt::format("learned {}", reading(trained_mean))
+               : fmt::format(
+                     "do not say which foot-force reading they learned (written by an older "
+                     "neurohex, whose default was {})",
+                     reading(false));
   return fmt::format(
-      "{}: these forward models learned {}, but this run reads {} "
-      "(world.sensors.foot_force_mean): {}",
-      path.string(), reading(trained_mean), reading(sensors.foot_force_mean), retrain);
+      "{}: these forward models {}, but this run reads {} "
+      "(world.sensors.foot_force_mean): retrain with `neurohex train --out {}`",
+      path.string(), learned, reading(sensors.foot_force_mean), path.string());
 }
 
 void warn_on_weights_sensor_mismatch(const std::filesystem::path& path,

@@ -16,7 +16,8 @@ namespace neurohex::experiment {
 inline constexpr const char* kFootForceMeanKey = "foot_force_mean";
 
 /// A warning (no trailing newline) when the weights at `path` were trained with another
-/// foot-force reading than `sensors` uses, or by a version that did not record it; else empty.
+/// foot-force reading than `sensors` uses (a file that does not record it counts as the
+/// instantaneous reading, the only one of the versions before); else empty.
 /// Empty too for a missing or unreadable file: loading it reports that.
 std::optional<std::string> weights_sensor_mismatch(const std::filesystem::path& path,
                                                    const sim::SensorParams& sensors);
