@@ -62,7 +62,7 @@ void print_table(const experiment::TrainResult& r) {
 
 void train(const TrainArgs& a) {
   const auto config = build(a);
-  require_writable(a.out);
+  for (const char* suffix : {"", ".log.json", ".weights.csv"}) require_writable(a.out + suffix);
   const auto result = experiment::train_forward_models(config, ::isatty(STDERR_FILENO) != 0);
   experiment::write_training_outputs(a.out, config, result);
   if (a.json) {

@@ -3,12 +3,17 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <exception>
+#include <iostream>
 #include <string>
 #include <vector>
 
 #include "command.hpp"
 #include "neurohex/core/error.hpp"
+#include "neurohex/sim/model_loader.hpp"
 
 namespace neurohex::cli {
 
@@ -54,6 +59,17 @@ void check_command_names(CLI::App& app, int argc, const char* const* argv) {
     throw InputError(fmt::format("{}: give a command: {}", path, command_names(*level)));
   }
 }
+/// Flushes standard output (fmt and iostream) and turns a write error into exit 1: a result that
+/// did not reach its reader (a full disk, `> /dev/full`, a closed stdout) is not a success.
+int flushed(int code) {
+  std::cout.flush();
+  const bool failed = std::fflush(stdout) != 0 || std::ferror(stdout) != 0 || !std::cout;
+  if (!failed) return code;
+  const int err = errno;
+  fmt::print(stderr, "error: cannot write the output to standard output: {}\n",
+             err != 0 ? std::strerror(err) : "write error");
+  return kExitFailed;
+}
 }  // namespace
 
 void set_exit_code(int code) {
@@ -71,21 +87,23 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "neurohex 0.1.0");
   for (const auto& factory : cli::command_factories()) factory(app);
+  sim::install_mujoco_handlers();
+  errno = 0;
   try {
     cli::check_command_names(app, argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? kExitOk : kExitBadInput;
+    return cli::flushed(code == 0 ? kExitOk : kExitBadInput);
   } catch (const InputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
-    return kExitBadInput;
+    return cli::flushed(kExitBadInput);
   } catch (const NumericalError& e) {
     fmt::print(stderr, "numerical failure: {}\n", e.what());
-    return kExitFailed;
+    return cli::flushed(kExitFailed);
   } catch (const std::exception& e) {
     fmt::print(stderr, "error: {}\n", e.what());
-    return kExitFailed;
+    return cli::flushed(kExitFailed);
   }
-  return cli::exit_code();
+  return cli::flushed(cli::exit_code());
 }

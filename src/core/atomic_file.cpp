@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -50,6 +51,23 @@ void remove_stale_siblings(const std::filesystem::path& path) {
   }
 }
 
+/// What a file-system entry is, in words, for a message ("a folder", "a FIFO", …).
+std::string_view kind_of(mode_t mode) {
+  if (S_ISDIR(mode)) return "a folder";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+[[noreturn]] void refuse_target(const std::filesystem::path& path, std::string_view what) {
+  throw InputError(fmt::format(
+      "{}: exists and is {}; only a regular file (or a new name) can be written, refusing to "
+      "replace it",
+      path.string(), what));
+}
+
 void write_all(int fd, std::string_view content, const std::filesystem::path& tmp) {
   const char* p = content.data();
   std::size_t left = content.size();
@@ -82,7 +100,32 @@ void write_and_sync(int fd, std::string_view content, const std::filesystem::pat
 }
 }  // namespace
 
-void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
+std::filesystem::path write_destination(const std::filesystem::path& path) {
+  struct stat link {};
+  if (::lstat(path.c_str(), &link) != 0) {
+    if (errno == ENOENT) return path;
+    throw InputError(fmt::format("{}: cannot write here: {}", path.string(), std::strerror(errno)));
+  }
+  if (S_ISREG(link.st_mode)) return path;
+  if (S_ISDIR(link.st_mode)) {
+    throw InputError(fmt::format("{}: is a folder, expected a file", path.string()));
+  }
+  if (!S_ISLNK(link.st_mode)) refuse_target(path, kind_of(link.st_mode));
+  struct stat target {};
+  if (::stat(path.c_str(), &target) != 0) {
+    refuse_target(path, fmt::format("a symbolic link to nothing ({})", std::strerror(errno)));
+  }
+  if (!S_ISREG(target.st_mode)) {
+    refuse_target(path, fmt::format("a symbolic link to {}", kind_of(target.st_mode)));
+  }
+  std::error_code ec;
+  auto resolved = std::filesystem::canonical(path, ec);
+  if (ec) throw InputError(fmt::format("{}: cannot resolve the link: {}", path.string(), ec.message()));
+  return resolved;
+}
+
+void write_file_atomically(const std::filesystem::path& requested, std::string_view content) {
+  const auto path = write_destination(requested);
   const auto tmp = temp_sibling(path);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) {
@@ -103,7 +146,8 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   remove_stale_siblings(path);
 }
 
-void require_writable(const std::filesystem::path& path) {
+void require_writable(const std::filesystem::path& requested) {
+  const auto path = write_destination(requested);
   const auto dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) {
@@ -111,9 +155,6 @@ void require_writable(const std::filesystem::path& path) {
   }
   if (::access(dir.c_str(), W_OK) != 0) {
     throw InputError(fmt::format("{}: folder {} is not writable", path.string(), dir.string()));
-  }
-  if (std::filesystem::is_directory(path, ec)) {
-    throw InputError(fmt::format("{}: is a folder, expected a file", path.string()));
   }
 }
 

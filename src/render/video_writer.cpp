@@ -191,7 +191,7 @@ void require_ffmpeg(const VideoParams& params) {
 
 VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int height,
                          const VideoParams& params)
-    : path_(path), width_(width), height_(height) {
+    : path_(write_destination(path)), width_(width), height_(height) {
   constexpr std::string_view where = "video";
   params.validate(where);
   require_in(where, "width", width, 2, kMaxVideoSide);
@@ -203,8 +203,8 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int heigh
   require_ffmpeg(params);
   require_writable(path);
   const auto program = find_program(params.ffmpeg);
-  tmp_path_ = sibling(path, "part");
-  log_path_ = sibling(path, "log");
+  tmp_path_ = sibling(path_, "part");
+  log_path_ = sibling(path_, "log");
   int fds[2] = {-1, -1};
   if (::pipe2(fds, O_CLOEXEC) != 0) {
     throw std::runtime_error(fmt::format("video: pipe failed: {}", std::strerror(errno)));

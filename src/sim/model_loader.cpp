@@ -20,9 +20,16 @@ thread_local std::string g_last_warning;
 void record_warning(const char* message) {
   g_last_warning = message ? message : "";
 }
+
+/// MuJoCo calls this on a fatal error and must not get control back: its default prints to
+/// stdout, appends to ./MUJOCO_LOG.TXT, waits for Enter and exits the process.
+[[noreturn]] void throw_mujoco_error(const char* message) {
+  throw NumericalError(fmt::format("MuJoCo: {}", printable(message ? message : "")));
+}
 }  // namespace
 
 ModelPtr load_model_from_string(std::string_view mjcf) {
+  install_mujoco_handlers();
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   if (mj_makeEmptyFileVFS(vfs.get(), kVirtualFile, static_cast<int>(mjcf.size())) != 0) {
@@ -32,16 +39,23 @@ ModelPtr load_model_from_string(std::string_view mjcf) {
   const int slot = mj_findFileVFS(vfs.get(), kVirtualFile);
   std::memcpy(vfs->filedata[slot], mjcf.data(), mjcf.size());
   std::array<char, kErrorLength> error{};
-  mjModel* m = mj_loadXML(kVirtualFile, vfs.get(), error.data(), static_cast<int>(error.size()));
+  mjModel* m = nullptr;
+  try {
+    m = mj_loadXML(kVirtualFile, vfs.get(), error.data(), static_cast<int>(error.size()));
+  } catch (const NumericalError& e) {
+    mj_deleteVFS(vfs.get());
+    throw InputError(fmt::format("MuJoCo cannot build this model: {}", e.what()));
+  }
   mj_deleteVFS(vfs.get());
   if (m == nullptr) throw InputError(fmt::format("MuJoCo model: {}", error.data()));
   return ModelPtr(m);
 }
 
-void install_warning_handler() {
+void install_mujoco_handlers() {
   static std::once_flag once;
   std::call_once(once, [] {
     if (mju_user_warning == nullptr) mju_user_warning = record_warning;
+    if (mju_user_error == nullptr) mju_user_error = throw_mujoco_error;
   });
 }
 

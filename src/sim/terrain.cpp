@@ -173,10 +173,34 @@ void TerrainParams::validate(std::string_view where) const {
   require_in(where, "stairs_landing_m", stairs_landing_m, 0.0, kMaxSizeM, Bounds::OpenLow);
   require_in(where, "uneven_relief_m", uneven_relief_m, 0.0, kMaxReliefM);
   require_in(where, "uneven_length_m", uneven_length_m, 0.0, kMaxSizeM, Bounds::OpenLow);
-  require_in(where, "uneven_cell_m", uneven_cell_m, 0.0, uneven_length_m / 2, Bounds::OpenLow);
+  require_in(where, "uneven_cell_m", uneven_cell_m, kMinUnevenCellM, uneven_length_m / 2);
   require_in(where, "uneven_smoothing_m", uneven_smoothing_m, 0.0, uneven_length_m);
+  validate_uneven_work(where);
   require_in(where, "uneven_fade_m", uneven_fade_m, 0.0, uneven_length_m / 2);
   require_in(where, "uneven_base_m", uneven_base_m, 0.0, kMaxSizeM, Bounds::OpenLow);
+}
+
+void TerrainParams::validate_uneven_work(std::string_view where) const {
+  // In double: the counts of absurd sizes overflow int long before they are refused.
+  const double rows = std::round(feature_width_m / uneven_cell_m) + 1;
+  const double cols = std::round(uneven_length_m / uneven_cell_m) + 1;
+  const double cells = rows * cols;
+  if (cells > kMaxUnevenCells) {
+    throw InputError(fmt::format(
+        "{}: key 'uneven_cell_m' {} makes a {:.0f} x {:.0f} height field ({:.3g} cells); at "
+        "most {:.0g} cells: a cell of at least {:.3g} m for this feature_width_m and "
+        "uneven_length_m",
+        where, uneven_cell_m, rows, cols, cells, kMaxUnevenCells,
+        std::sqrt(feature_width_m * uneven_length_m / kMaxUnevenCells)));
+  }
+  const double side = 2 * std::round(uneven_smoothing_m / (2 * uneven_cell_m)) + 1;
+  const double work = cells * side * side;
+  if (work > kMaxUnevenFilterWork) {
+    throw InputError(fmt::format(
+        "{}: key 'uneven_smoothing_m' {} over cells of {} m is a {:.0f}-cell box filter on {:.3g} "
+        "cells ({:.3g} additions); at most {:.0g}: smooth less or use larger cells",
+        where, uneven_smoothing_m, uneven_cell_m, side, cells, work, kMaxUnevenFilterWork));
+  }
 }
 
 TerrainLayout terrain_layout(const TerrainParams& p) {

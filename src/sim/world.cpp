@@ -26,6 +26,15 @@ int require_id(const mjModel* m, mjtObj type, const std::string& name) {
   return id;
 }
 
+// mjData for m; a fatal MuJoCo error on the way (it cannot allocate the arena) is bad input.
+DataPtr make_data(const mjModel* m) {
+  try {
+    return DataPtr(mj_makeData(m));
+  } catch (const NumericalError& e) {
+    throw InputError(fmt::format("MuJoCo cannot allocate this model's data: {}", e.what()));
+  }
+}
+
 // Warnings that mean the physics can no longer be trusted (all but the visual-geom buffer).
 bool is_fatal_warning(int w) {
   return w != mjWARN_VGEOMFULL;
@@ -69,10 +78,10 @@ void WorldParams::validate(std::string_view where) const {
 World::World(const WorldParams& params) : params_(params) {
   params_.validate("world");
   faults_ = FaultInjector(params_.faults);
-  install_warning_handler();
+  install_mujoco_handlers();
   layout_ = terrain_layout(params_.terrain);
   model_ = load_model_from_string(scene_mjcf(params_.robot, params_.sensors, params_.terrain));
-  data_ = DataPtr(mj_makeData(model_.get()));
+  data_ = make_data(model_.get());
   const mjModel* m = model_.get();
   rear_body_ = require_id(m, mjOBJ_BODY, "rear");
   for (int i = 0; i < kJointCount; ++i) {

@@ -22,9 +22,13 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 /// Throws InputError with MuJoCo's message when the model does not compile.
 ModelPtr load_model_from_string(std::string_view mjcf);
 
-/// Routes MuJoCo's warnings into a per-thread buffer instead of stdout and MUJOCO_LOG.TXT
-/// (World reports them through its own error state). Idempotent.
-void install_warning_handler();
+/// Installs the project's MuJoCo handlers (idempotent, process-wide; World, the CLI and the
+/// Python module all call it). Warnings go into a per-thread buffer instead of stdout and
+/// MUJOCO_LOG.TXT (World reports them through its own error state). A fatal MuJoCo error
+/// (`mju_error`: an allocation that fails, a broken contact frame) throws NumericalError
+/// "MuJoCo: …" instead of printing to stdout, writing MUJOCO_LOG.TXT, waiting for Enter and
+/// exiting; while a model is being built it becomes an InputError. Never returns to MuJoCo.
+void install_mujoco_handlers();
 /// The last MuJoCo warning text seen on this thread ("" if none), and clears it.
 std::string take_last_warning();
 

@@ -61,8 +61,21 @@ struct TerrainParams {
   double uneven_fade_m = 0.1;  ///< heights fade to 0 within this distance of the border
   double uneven_base_m = 0.1;  ///< thickness of the ground boxes around the patch
 
+  /// Limits of the uneven height field, checked by validate() before anything is built:
+  /// - cells at least 1 mm: finer than that is far below the foot's radius (it cannot feel
+  ///   the difference) and below the precision MuJoCo stores height-field data with (float);
+  /// - at most 10⁶ cells (rows × cols): a 1000 × 1000 grid, 8 MB of heights here and 4 MB in
+  ///   MuJoCo; the 2 m × 1 m default has 41 × 21;
+  /// - at most 10⁸ additions in the smoothing box filter (rows × cols × (2r + 1)²): about
+  ///   0.1 s of work (the default needs 7749).
+  static constexpr double kMinUnevenCellM = 1e-3;
+  static constexpr double kMaxUnevenCells = 1e6;
+  static constexpr double kMaxUnevenFilterWork = 1e8;
+
   /// Throws InputError naming the key and its allowed range.
   void validate(std::string_view where) const;
+  /// The cell and filter-work limits above (part of validate()).
+  void validate_uneven_work(std::string_view where) const;
 
   template <class V>
   void visit_fields(V& v) {
