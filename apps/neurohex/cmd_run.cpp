@@ -18,8 +18,10 @@
 #include <vector>
 
 #include "command.hpp"
+#include "neurohex/control/weights_file.hpp"
 #include "neurohex/core/atomic_file.hpp"
 #include "neurohex/core/error.hpp"
+#include "neurohex/core/folder_lock.hpp"
 #include "neurohex/experiment/recorder.hpp"
 #include "neurohex/experiment/run_config.hpp"
 #include "neurohex/experiment/runner.hpp"
@@ -145,6 +147,7 @@ void run(const RunOptionsCli& o) {
   const experiment::RunConfig config = build_config(o);
   const std::filesystem::path dir = output_dir(o, config);
   prepare_output(dir);
+  const FolderLock lock(dir, "--out " + dir.string());  // one live writer per run folder
   std::vector<experiment::SnapshotRequest> snaps;
   for (const auto& s : o.snapshots) {
     snaps.push_back(experiment::parse_snapshot(s));
@@ -173,6 +176,11 @@ void run(const RunOptionsCli& o) {
   options.stop_on_flip = !o.keep_going;
   options.observer = recorder.get();
   experiment::warn_on_weights_sensor_mismatch(config.weights, config.world.sensors);
+  if (!config.weights.empty()) {
+    for (const auto& d : control::check_weights_controller(config.weights, config.agent))
+      fmt::print(stderr, "warning: {} was trained under other controller params: {}\n",
+                 config.weights, d);
+  }
   const experiment::RunResult result = experiment::run_scenario(config, options);
   experiment::write_run_outputs(dir, config, result);
   if (o.json) {

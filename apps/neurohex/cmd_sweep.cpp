@@ -10,6 +10,8 @@
 
 #include "command.hpp"
 #include "neurohex/core/error.hpp"
+#include "neurohex/core/folder_lock.hpp"
+#include "neurohex/sweep/folder.hpp"
 #include "neurohex/sweep/runner.hpp"
 #include "neurohex/sweep/spec.hpp"
 
@@ -43,6 +45,26 @@ void make_output_folder(const std::filesystem::path& dir) {
   }
 }
 
+/// `sweep merge` joins the shards of one grid; folders of different grids are refused (folders
+/// without a record, made before it existed, are joined as before).
+void require_one_grid(const std::vector<std::filesystem::path>& dirs) {
+  std::string first;
+  std::filesystem::path first_dir;
+  for (const auto& d : dirs) {
+    const std::string grid = sweep::recorded_fingerprint(d);
+    if (grid.empty()) continue;
+    if (first.empty()) {
+      first = grid;
+      first_dir = d;
+    } else if (grid != first) {
+      throw InputError(fmt::format(
+          "sweep merge: {} and {} hold different sweep grids ({} and {} in their {}); merge only "
+          "the shards of one sweep",
+          first_dir.string(), d.string(), first, grid, sweep::kSweepRecord));
+    }
+  }
+}
+
 void print_grid(const std::vector<sweep::RunPoint>& points, const sweep::SweepSpec& spec) {
   for (const auto& p : points) {
     std::string values;
@@ -59,12 +81,15 @@ void run(const SweepArgs& a) {
   }
   const auto spec = sweep::load_spec(a.spec);
   const auto [k, n] = sweep::parse_shard(a.shard);
-  const auto points = sweep::select_shard(sweep::expand_grid(spec), k, n);
+  const auto grid = sweep::expand_grid(spec);
+  const auto points = sweep::select_shard(grid, k, n);
   if (a.list) {
     print_grid(points, spec);
     return;
   }
   make_output_folder(a.out);
+  const FolderLock lock(a.out, "--out " + a.out);
+  sweep::claim_sweep_folder(a.out, grid, a.spec);
   sweep::RunnerOptions options{self_executable(), a.out, a.jobs, ::isatty(STDERR_FILENO) != 0};
   const auto outcome = sweep::run_sweep(spec, points, options);
   fmt::print(
@@ -76,6 +101,7 @@ void run(const SweepArgs& a) {
 
 void merge(const SweepArgs& a) {
   std::vector<std::filesystem::path> dirs(a.merge_dirs.begin(), a.merge_dirs.end());
+  require_one_grid(dirs);
   make_output_folder(a.merge_out);
   const auto rows = sweep::write_results(dirs, a.merge_out);
   fmt::print("sweep merge: {} rows from {} folder(s) into {}/results.csv\n", rows, dirs.size(),

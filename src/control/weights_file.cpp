@@ -2,11 +2,16 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "neurohex/control/controller.hpp"
 #include "neurohex/core/atomic_file.hpp"
+#include "neurohex/core/config.hpp"
 #include "neurohex/core/error.hpp"
+#include "neurohex/core/escape.hpp"
 #include "neurohex/core/series_io.hpp"
 #include "neurohex/reservoir/model_file.hpp"
 
@@ -30,10 +35,46 @@ json parse_document(std::string_view text, std::string_view source) {
   try {
     doc = json::parse(text);
   } catch (const json::exception& e) {  // parse_error, or out_of_range for a number like 1e999
-    fail(source, fmt::format("not valid JSON (truncated or corrupt?): {}", untagged(e.what())));
+    fail(source,
+         fmt::format("not valid JSON (truncated or corrupt?): {}", escaped(untagged(e.what()))));
   }
   if (!doc.is_object()) fail(source, "must be a JSON object");
   return doc;
+}
+
+/// The keys of a weights file and of its `legs` object; anything else (an extra leg "R7", a
+/// misspelt section) is refused rather than ignored.
+void check_known_keys(const json& doc, std::string_view source) {
+  constexpr std::array<std::string_view, 5> kTopKeys = {"format", "version", "gaits", "meta",
+                                                        "legs"};
+  for (const auto& [key, value] : doc.items()) {
+    if (std::find(kTopKeys.begin(), kTopKeys.end(), key) == kTopKeys.end()) {
+      fail(source, fmt::format("unknown key '{}'; valid keys: format, version, gaits, meta, legs",
+                               printable(key)));
+    }
+  }
+  for (const auto& [key, value] : doc["legs"].items()) {
+    const bool is_leg = std::any_of(kAllLegs.begin(), kAllLegs.end(),
+                                    [&](Leg leg) { return leg_name(leg) == key; });
+    if (!is_leg) {
+      fail(source,
+           fmt::format("legs: unknown leg '{}'; the legs are R1, R2, R3, L1, L2, L3", printable(key)));
+    }
+  }
+}
+
+/// The controller params recorded in meta.controller_yaml (by `neurohex train`), read and
+/// validated like a config file; nullopt for a file without the record.
+std::optional<ControllerParams> recorded_controller(const json& doc, std::string_view source) {
+  if (!doc.contains("meta") || !doc["meta"].is_object()) return std::nullopt;
+  const json& meta = doc["meta"];
+  if (!meta.contains("controller_yaml")) return std::nullopt;
+  const std::string where = fmt::format("{}: meta.controller_yaml", source);
+  if (!meta["controller_yaml"].is_string()) fail(where, "must be text (a YAML mapping)");
+  ControllerParams params;
+  load_params(parse_yaml(meta["controller_yaml"].get<std::string>(), where), where, params);
+  params.validate(where);
+  return params;
 }
 
 void check_header(const json& doc, std::string_view source) {
@@ -63,6 +104,7 @@ void check_header(const json& doc, std::string_view source) {
                              gait_names().dump()));
   }
   if (!doc.contains("legs") || !doc["legs"].is_object()) fail(source, "missing object 'legs'");
+  check_known_keys(doc, source);
 }
 
 reservoir::Esn load_leg(const json& legs, Leg leg, std::string_view source) {
@@ -116,9 +158,10 @@ LegNetworks weights_from_json(std::string_view text, std::string_view source) {
   const json doc = parse_document(text, source);
   try {
     check_header(doc, source);
+    recorded_controller(doc, source);
     return load_all(doc["legs"], source, std::make_index_sequence<kLegCount>{});
   } catch (const json::exception& e) {  // e.g. a "format" that is not text
-    fail(source, fmt::format("malformed weights file: {}", untagged(e.what())));
+    fail(source, fmt::format("malformed weights file: {}", escaped(untagged(e.what()))));
   }
 }
 
@@ -129,6 +172,78 @@ LegNetworks load_weights(const std::filesystem::path& path) {
 std::array<LegForwardModel, kLegCount> forward_models(const ForwardModelParams& params,
                                                       LegNetworks networks) {
   return wrap_all(params, networks, std::make_index_sequence<kLegCount>{});
+}
+
+namespace {
+/// Every leaf of a params mapping as "dotted.key" → its YAML text.
+void flatten(const YAML::Node& node, const std::string& prefix,
+             std::map<std::string, std::string>& out) {
+  if (node.IsMap()) {
+    for (const auto& item : node) {
+      flatten(item.second, prefix.empty() ? item.first.as<std::string>()
+                                          : prefix + "." + item.first.as<std::string>(),
+              out);
+    }
+    return;
+  }
+  YAML::Emitter e;
+  e << YAML::Flow << node;
+  out[prefix] = e.c_str();
+}
+
+std::map<std::string, std::string> flat(const ControllerParams& p) {
+  std::map<std::string, std::string> out;
+  flatten(params_to_yaml(p), "", out);
+  return out;
+}
+
+bool starts_with(const std::string& s, std::string_view prefix) {
+  return s.compare(0, prefix.size(), prefix) == 0;
+}
+
+/// "key: trained A, this run B" for every leaf under `prefix` (or outside it) that differs.
+std::vector<std::string> differences(const std::map<std::string, std::string>& trained,
+                                     const std::map<std::string, std::string>& used,
+                                     std::string_view prefix, bool inside) {
+  std::vector<std::string> out;
+  for (const auto& [key, value] : used) {
+    if (starts_with(key, prefix) != inside || starts_with(key, kRunOnlyPrefix)) continue;
+    const auto it = trained.find(key);
+    if (it != trained.end() && it->second != value) {
+      out.push_back(fmt::format("agent.{}: trained {}, this run {}", key, it->second, value));
+    }
+  }
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& i : items) out += (out.empty() ? "" : "; ") + i;
+  return out;
+}
+}  // namespace
+
+std::vector<std::string> check_weights_controller(const std::filesystem::path& path,
+                                                  const ControllerParams& used) {
+  const json doc = parse_document(read_text_file(path), path.string());
+  ControllerParams network_params = used;
+  try {
+    network_params.forward_model.esn = reservoir::model_from_json(
+        doc.at("legs").at(std::string(leg_name(kAllLegs[0]))).dump(), path.string()).params();
+  } catch (const json::exception& e) {
+    fail(path.string(), fmt::format("malformed weights file: {}", escaped(untagged(e.what()))));
+  }
+  const auto network = differences(flat(network_params), flat(used), kNetworkPrefix, true);
+  if (!network.empty()) {
+    fail(path.string(),
+         fmt::format("its networks differ from this run's config ({}): the run would use the "
+                     "file's networks while its config.yaml names others; set these keys to the "
+                     "trained values or retrain",
+                     joined(network)));
+  }
+  const auto trained = recorded_controller(doc, path.string());
+  if (!trained) return {};
+  return differences(flat(*trained), flat(used), kNetworkPrefix, false);
 }
 
 std::string weights_meta(const std::filesystem::path& path) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "neurohex/core/series_io.hpp"
+#include "neurohex/core/yaml_keys.hpp"
 
 namespace neurohex {
 namespace config_detail {
@@ -41,7 +42,9 @@ std::string mapping_key(const YAML::Node& key, std::string_view where) {
 
 YAML::Node parse_yaml(std::string_view text, std::string_view source) {
   try {
-    return YAML::Load(std::string(text));
+    YAML::Node root = YAML::Load(std::string(text));
+    require_unique_keys(text, source);
+    return root;
   } catch (const YAML::ParserException& e) {
     throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", source, e.mark.line + 1,
                                  e.mark.column + 1, printable(e.msg)));

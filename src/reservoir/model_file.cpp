@@ -2,13 +2,16 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <type_traits>
 
 #include "neurohex/core/atomic_file.hpp"
 #include "neurohex/core/config.hpp"
 #include "neurohex/core/error.hpp"
+#include "neurohex/core/escape.hpp"
 #include "neurohex/core/series_io.hpp"
 
 namespace neurohex::reservoir {
@@ -66,6 +69,42 @@ double finite_number(const json& v, std::string_view source, const std::string& 
   return d;
 }
 
+// Magnitude limits of a loaded model. A finite but absurd number still overflows to Inf and
+// then NaN within a step (1e308 + 1e308, Inf − Inf), so every stored number is bounded:
+/// the state is the output of leaky tanh neurons, a convex mix of values in [−1, 1];
+constexpr double kMaxStateMagnitude = 1.0;
+/// weights, gains, biases and readouts: trained values are O(1)–O(10) (`neurohex fm eval
+/// --save` on the recordings: |w| < 10); 10⁶ keeps a prediction of N ≤ 5000 states finite
+/// and flags a hand-edited or corrupt file;
+constexpr double kMaxWeightMagnitude = 1e6;
+/// RLS covariances start at I/δ and shrink as the readout learns; 10¹⁰⁰ keeps P·x and xᵀPx
+/// finite for N ≤ 5000 (N² · 10¹⁰⁰ ≪ 10³⁰⁸).
+constexpr double kMaxCovarianceMagnitude = 1e100;
+
+double bounded_number(const json& v, double bound, std::string_view source,
+                      const std::string& where) {
+  const double d = finite_number(v, source, where);
+  if (std::abs(d) > bound) {
+    fail(source, where,
+         fmt::format("{:g} is out of range: a stored value must lie in [{:g}, {:g}]", d, -bound,
+                     bound));
+  }
+  return d;
+}
+
+/// Refuses keys of `node` (an object) that are not in `known`.
+void require_known_keys(const json& node, std::initializer_list<std::string_view> known,
+                        std::string_view source, const std::string& where) {
+  if (!node.is_object()) fail(source, where, "must be an object");
+  for (const auto& [key, value] : node.items()) {
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      std::string valid;
+      for (const auto k : known) valid += (valid.empty() ? "" : ", ") + std::string(k);
+      fail(source, where, fmt::format("unknown key '{}'; valid keys: {}", printable(key), valid));
+    }
+  }
+}
+
 class JsonReader {
  public:
   JsonReader(const json& node, std::string_view source, std::string where)
@@ -73,6 +112,7 @@ class JsonReader {
 
   template <class T>
   void operator()(std::string_view key, T& field) {
+    known_.emplace_back(key);
     const json& v = member(node_, source_, where_, key);
     const std::string at = where_ + "." + std::string(key);
     if constexpr (config_detail::NamedEnum<T>) {
@@ -88,6 +128,7 @@ class JsonReader {
     } else if constexpr (config_detail::HasFields<T>) {
       JsonReader sub(v, source_, at);
       field.visit_fields(sub);
+      sub.finish();
     } else if constexpr (std::is_same_v<T, bool>) {
       if (!v.is_boolean()) fail(source_, at, "must be true or false");
       field = v.get<bool>();
@@ -99,10 +140,20 @@ class JsonReader {
     }
   }
 
+  /// Refuses a key that no field read.
+  void finish() const {
+    for (const auto& [key, value] : node_.items()) {
+      if (std::find(known_.begin(), known_.end(), key) == known_.end()) {
+        fail(source_, where_, fmt::format("unknown key '{}'", printable(key)));
+      }
+    }
+  }
+
  private:
   const json& node_;
   std::string_view source_;
   std::string where_;
+  std::vector<std::string> known_;
 };
 
 // ---- matrices <-> JSON -------------------------------------------------------------------
@@ -131,21 +182,22 @@ json vector_to_json(const Eigen::VectorXd& v) {
   return out;
 }
 
-Eigen::VectorXd vector_from_json(const json& v, Eigen::Index size, std::string_view source,
-                                 const std::string& where) {
+Eigen::VectorXd vector_from_json(const json& v, Eigen::Index size, double bound,
+                                 std::string_view source, const std::string& where) {
   if (!v.is_array()) fail(source, where, "must be a list of numbers");
   if (static_cast<Eigen::Index>(v.size()) != size) {
     fail(source, where, fmt::format("has {} values, expected {}", v.size(), size));
   }
   Eigen::VectorXd out(size);
   for (Eigen::Index i = 0; i < size; ++i) {
-    out[i] = finite_number(v[static_cast<std::size_t>(i)], source, fmt::format("{}[{}]", where, i));
+    out[i] = bounded_number(v[static_cast<std::size_t>(i)], bound, source,
+                            fmt::format("{}[{}]", where, i));
   }
   return out;
 }
 
 Eigen::MatrixXd matrix_from_json(const json& v, Eigen::Index rows, Eigen::Index cols,
-                                 std::string_view source, const std::string& where) {
+                                 double bound, std::string_view source, const std::string& where) {
   if (!v.is_array()) fail(source, where, "must be a list of rows");
   if (static_cast<Eigen::Index>(v.size()) != rows) {
     fail(source, where, fmt::format("has {} rows, expected {}", v.size(), rows));
@@ -153,7 +205,8 @@ Eigen::MatrixXd matrix_from_json(const json& v, Eigen::Index rows, Eigen::Index 
   Eigen::MatrixXd out(rows, cols);
   for (Eigen::Index r = 0; r < rows; ++r) {
     const std::string row_where = fmt::format("{}: row {}", where, r);
-    out.row(r) = vector_from_json(v[static_cast<std::size_t>(r)], cols, source, row_where);
+    out.row(r) =
+        vector_from_json(v[static_cast<std::size_t>(r)], cols, bound, source, row_where);
   }
   return out;
 }
@@ -187,6 +240,9 @@ void check_symmetric(const Eigen::MatrixXd& m, std::string_view source, const st
 
 Esn esn_from_document(const json& doc, std::string_view source) {
   check_header(doc, source);
+  require_known_keys(doc,
+                     {"format", "version", "seed", "inputs", "outputs", "params", "weights", "state"},
+                     source, "model");
   const int inputs = positive_int(doc, source, "inputs");
   const int outputs = positive_int(doc, source, "outputs");
   const json& seed = member(doc, source, "model", "seed");
@@ -195,19 +251,23 @@ Esn esn_from_document(const json& doc, std::string_view source) {
   EsnParams params;
   JsonReader reader(member(doc, source, "model", "params"), source, "params");
   params.visit_fields(reader);
+  reader.finish();
   params.validate(std::string(source) + ": params");
 
   const Eigen::Index n = params.reservoir.size;
   const json& w = member(doc, source, "model", "weights");
-  Reservoir reservoir(
-      params.reservoir,
-      matrix_from_json(member(w, source, "weights", "input_weights"), n, inputs, source,
-                       "weights.input_weights"),
-      matrix_from_json(member(w, source, "weights", "weights"), n, n, source, "weights.weights"));
+  require_known_keys(w, {"input_weights", "weights", "gain", "bias", "readout", "covariance"},
+                     source, "weights");
+  constexpr double kW = kMaxWeightMagnitude;
+  Reservoir reservoir(params.reservoir,
+                      matrix_from_json(member(w, source, "weights", "input_weights"), n, inputs,
+                                       kW, source, "weights.input_weights"),
+                      matrix_from_json(member(w, source, "weights", "weights"), n, n, kW, source,
+                                       "weights.weights"));
   reservoir.gain() =
-      vector_from_json(member(w, source, "weights", "gain"), n, source, "weights.gain");
+      vector_from_json(member(w, source, "weights", "gain"), n, kW, source, "weights.gain");
   reservoir.bias() =
-      vector_from_json(member(w, source, "weights", "bias"), n, source, "weights.bias");
+      vector_from_json(member(w, source, "weights", "bias"), n, kW, source, "weights.bias");
   const bool shared = params.readout.mode == ReadoutMode::PaperSum;
   RlsReadout readout(params.rls, static_cast<int>(n), outputs, shared);
   const json& covs = member(w, source, "weights", "covariance");
@@ -220,15 +280,17 @@ Esn esn_from_document(const json& doc, std::string_view source) {
   std::vector<Eigen::MatrixXd> cov;
   for (std::size_t i = 0; i < expected; ++i) {
     const std::string where = fmt::format("weights.covariance[{}]", i);
-    cov.push_back(matrix_from_json(covs[i], n, n, source, where));
+    cov.push_back(matrix_from_json(covs[i], n, n, kMaxCovarianceMagnitude, source, where));
     check_symmetric(cov.back(), source, where);
   }
-  readout.set(matrix_from_json(member(w, source, "weights", "readout"), outputs, n, source,
+  readout.set(matrix_from_json(member(w, source, "weights", "readout"), outputs, n, kW, source,
                                "weights.readout"),
               cov);
 
   const json& state = member(doc, source, "model", "state");
-  reservoir.set_state(vector_from_json(member(state, source, "state", "x"), n, source, "state.x"));
+  require_known_keys(state, {"x", "learning", "learning_steps"}, source, "state");
+  reservoir.set_state(vector_from_json(member(state, source, "state", "x"), n, kMaxStateMagnitude,
+                                       source, "state.x (a tanh state)"));
   Esn esn(params, std::move(reservoir), std::move(readout), seed.get<std::uint64_t>());
   const json& learning = member(state, source, "state", "learning");
   if (!learning.is_boolean()) fail(source, "state.learning", "must be true or false");
@@ -273,12 +335,12 @@ Esn model_from_json(std::string_view text, std::string_view source) {
     doc = json::parse(text);
   } catch (const json::exception& e) {  // parse_error, and out_of_range for number overflow
     throw InputError(fmt::format("{}: not a valid JSON model (truncated or corrupted): {}", source,
-                                 untagged(e.what())));
+                                 escaped(untagged(e.what()))));
   }
   try {
     return esn_from_document(doc, source);
   } catch (const json::exception& e) {
-    throw InputError(fmt::format("{}: malformed model: {}", source, untagged(e.what())));
+    throw InputError(fmt::format("{}: malformed model: {}", source, escaped(untagged(e.what()))));
   }
 }
 

@@ -9,6 +9,8 @@
 #include "neurohex/core/config.hpp"
 #include "neurohex/core/error.hpp"
 #include "neurohex/core/series_io.hpp"
+#include "neurohex/core/yaml_keys.hpp"
+#include "spec_conflicts.hpp"
 
 namespace neurohex::sweep {
 
@@ -185,6 +187,7 @@ SweepSpec parse_spec(const std::string& text, const std::string& source,
   YAML::Node root;
   try {
     root = YAML::Load(text);
+    require_unique_keys(text, source);
   } catch (const YAML::ParserException& e) {
     throw InputError(
         fmt::format("{}:{}: YAML syntax error: {}", source, e.mark.line + 1, printable(e.msg)));
@@ -224,6 +227,7 @@ SweepSpec parse_spec(const std::string& text, const std::string& source,
     throw InputError(fmt::format("{}: the grid has {:g} points, more than the {} allowed", source,
                                  size, kMaxGridSize));
   }
+  check_conflicts(spec, source);
   return spec;
 }
 
