@@ -9,7 +9,10 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+#include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bindings.hpp"
@@ -102,16 +105,68 @@ py::dict params_to_flat_dict(const EsnParams& params) {
   return flat;
 }
 
+/// The largest Reservoir() the module builds: inputs and outputs at most kMaxReservoirSize
+/// (as the CLI and the model and weights loaders allow), and at most kMaxStoredNumbers numbers
+/// in its matrices (W, W_in, W_out and the RLS covariances: one size × size matrix per output,
+/// or one shared) — 2·10⁸ doubles are 1.6 GB. Reservoir(outputs=10**6) would otherwise
+/// allocate 7 GB before anything is checked.
+constexpr double kMaxStoredNumbers = 2e8;
+
 Esn make_esn(int inputs, int outputs, std::uint64_t seed, const py::kwargs& kwargs) {
-  return Esn(params_from_kwargs(kwargs), inputs, outputs, seed);
+  const EsnParams params = params_from_kwargs(kwargs);
+  for (const auto& [name, value] : {std::pair{"inputs", inputs}, {"outputs", outputs}}) {
+    if (value < 1 || value > reservoir::kMaxReservoirSize) {
+      throw InputError(fmt::format("{}: {} = {} is outside [1, {}]", kWhere, name, value,
+                                   reservoir::kMaxReservoirSize));
+    }
+  }
+  const double n = params.reservoir.size;
+  const double covariances =
+      params.readout.mode == reservoir::ReadoutMode::PaperSum ? 1.0 : static_cast<double>(outputs);
+  const double numbers = n * n * (1.0 + covariances) + n * (inputs + outputs);
+  if (numbers > kMaxStoredNumbers) {
+    throw InputError(fmt::format(
+        "{}: size = {}, inputs = {}, outputs = {} need {:.3g} stored numbers, more than the {:.0g} "
+        "allowed (1.6 GB); use fewer outputs or a smaller reservoir",
+        kWhere, params.reservoir.size, inputs, outputs, numbers, kMaxStoredNumbers));
+  }
+  return Esn(params, inputs, outputs, seed);
+}
+
+/// Refuses NaN and Inf in data given to the network (it would stay NaN for good).
+void require_finite(std::span<const double> values, std::string_view what) {
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (!std::isfinite(values[i])) {
+      throw NumericalError(fmt::format("{}: value {} is {} (inputs and targets must be finite; "
+                                       "the network was not changed)",
+                                       what, i, values[i]));
+    }
+  }
+}
+
+/// After a step: a state or prediction that is no longer finite is reported, never returned.
+double checked_prediction(const Esn& esn, int active, std::string_view what) {
+  const double y = esn.predict(active);
+  const auto& x = esn.reservoir().state();
+  if (!std::isfinite(y) || !x.allFinite()) {
+    throw NumericalError(fmt::format(
+        "{}: the network's state or prediction is no longer finite (call reset_state() or "
+        "build a new Reservoir)",
+        what));
+  }
+  return y;
 }
 
 /// One input sample as a vector of inputs() values (a float is accepted for one input).
 std::vector<double> sample(const Esn& esn, const py::handle& u) {
   if (esn.inputs() == 1 && (py::isinstance<py::float_>(u) || py::isinstance<py::int_>(u))) {
-    return {u.cast<double>()};
+    const std::vector<double> v = {u.cast<double>()};
+    require_finite(v, "Reservoir: u");
+    return v;
   }
-  return to_vector(u, static_cast<std::size_t>(esn.inputs()), "Reservoir: u");
+  auto v = to_vector(u, static_cast<std::size_t>(esn.inputs()), "Reservoir: u");
+  require_finite(v, "Reservoir: u");
+  return v;
 }
 
 void check_active(const Esn& esn, int active) {
@@ -137,6 +192,7 @@ py::array_t<double> eigen_vector(const Eigen::VectorXd& v) {
 py::object run_series(Esn& esn, const py::handle& u_obj, int active, bool with_states) {
   check_active(esn, active);
   const auto u = to_matrix(u_obj, static_cast<std::size_t>(esn.inputs()), "Reservoir.run: U");
+  require_finite(u.values, "Reservoir.run: U");
   const auto n = static_cast<std::size_t>(esn.size());
   std::vector<double> predictions(u.rows);
   std::vector<double> states(with_states ? u.rows * n : 0);
@@ -152,6 +208,7 @@ py::object run_series(Esn& esn, const py::handle& u_obj, int active, bool with_s
     }
   }
   auto p = to_array(predictions.data(), predictions.size());
+  require_finite(predictions, "Reservoir.run: prediction");
   if (!with_states) return p;
   return py::make_tuple(p, to_array(states.data(), u.rows, n));
 }
@@ -164,6 +221,8 @@ py::array_t<double> fit_series(Esn& esn, const py::handle& u_obj, const py::hand
   }
   const auto u = to_matrix(u_obj, static_cast<std::size_t>(esn.inputs()), "Reservoir.fit: U");
   const auto d = to_matrix(d_obj, 1, "Reservoir.fit: D");
+  require_finite(u.values, "Reservoir.fit: U");
+  require_finite(d.values, "Reservoir.fit: D");
   if (d.rows != u.rows) {
     throw InputError(fmt::format(
         "Reservoir.fit: U has {} rows but D has {}; they must be equally long", u.rows, d.rows));
@@ -177,6 +236,7 @@ py::array_t<double> fit_series(Esn& esn, const py::handle& u_obj, const py::hand
       esn.train(active, d.values[t]);
     }
   }
+  checked_prediction(esn, active, "Reservoir.fit");
   return to_array(predictions.data(), predictions.size());
 }
 
@@ -202,7 +262,7 @@ void bind_reservoir(py::module_& m) {
             check_active(e, active);
             const auto v = sample(e, u);
             e.step(std::span<const double>(v));
-            return e.predict(active);
+            return checked_prediction(e, active, "Reservoir.step");
           },
           py::arg("u"), py::arg("active") = 0,
           "One state update with input u (a float, or shape (inputs,)); returns the prediction "
@@ -212,9 +272,11 @@ void bind_reservoir(py::module_& m) {
           [](Esn& e, const py::handle& u, double d, int active) {
             check_active(e, active);
             const auto v = sample(e, u);
+            require_finite(std::span<const double>(&d, 1), "Reservoir.train: d");
             e.step(std::span<const double>(v));
-            const double y = e.predict(active);
+            const double y = checked_prediction(e, active, "Reservoir.train");
             e.train(active, d);
+            checked_prediction(e, active, "Reservoir.train");
             return y;
           },
           py::arg("u"), py::arg("d"), py::arg("active") = 0,
@@ -285,7 +347,19 @@ void bind_reservoir(py::module_& m) {
       [](const py::handle& p, const py::handle& t) {
         const auto pm = to_matrix(p, 1, "nrmse: prediction");
         const auto tm = to_matrix(t, 1, "nrmse: target");
-        return reservoir::nrmse(pm.values, tm.values);
+        for (const auto* m : {&pm, &tm}) {
+          for (const double v : m->values) {
+            if (!std::isfinite(v)) {
+              throw InputError(fmt::format("nrmse: the {} holds {}; both must be finite",
+                                           m == &pm ? "prediction" : "target", v));
+            }
+          }
+        }
+        const double e = reservoir::nrmse(pm.values, tm.values);
+        if (!std::isfinite(e)) {
+          throw NumericalError("nrmse: the target is constant (zero variance): NRMSE undefined");
+        }
+        return e;
       },
       py::arg("prediction"), py::arg("target"),
       "RMSE / population std of the target, computed as `neurohex fm eval` does.");

@@ -17,6 +17,8 @@
 #   {json_set: NAME, from: SRC, pointer: /a/0, value: JSON}
 #                                               SRC with the JSON value at the pointer replaced
 #   {json_remove: NAME, from: SRC, pointer: /a} SRC without the member at the pointer
+#   {fifo: NAME}                                a FIFO (named pipe); must still be one after
+#   {symlink: NAME, to: TARGET}                 a symbolic link (may dangle); must still be one
 # In argv and setup, {data} is the folder of the AMOS-II recordings (shared/data/amos2-...).
 cases:
   # ---- the command line itself ------------------------------------------------------------
@@ -863,3 +865,350 @@ cases:
     argv: [sweep, merge, sw, --out, file.txt/merged]
     exit: 2
     stderr: "--out file.txt/merged: cannot create the folder"
+
+  # ---- second hardening round: write targets that are not regular files ---------------------
+  - id: gait-csv-fifo
+    about: "gait --csv onto a FIFO (refused: an atomic writer would replace it with a file)"
+    setup:
+      - {fifo: out.csv}
+    argv: [gait, --gait, wave, --steps, "20", --csv, out.csv]
+    exit: 2
+    stderr: "out.csv: exists and is a FIFO (named pipe)"
+  - id: gait-csv-symlink-to-fifo
+    about: "gait --csv onto a symbolic link to a FIFO"
+    setup:
+      - {fifo: pipe}
+      - {symlink: out.csv, to: pipe}
+    argv: [gait, --gait, wave, --steps, "20", --csv, out.csv]
+    exit: 2
+    stderr: "out.csv: exists and is a symbolic link to a FIFO"
+  - id: gait-csv-symlink-to-device
+    about: "gait --csv onto a symbolic link to a device (the link points at /dev/null, which is only read by lstat/stat)"
+    setup:
+      - {symlink: out.csv, to: /dev/null}
+    argv: [gait, --gait, wave, --steps, "20", --csv, out.csv]
+    exit: 2
+    stderr: "out.csv: exists and is a symbolic link to a character device"
+  - id: gait-csv-dangling-symlink
+    about: "gait --csv onto a symbolic link to nothing"
+    setup:
+      - {symlink: out.csv, to: nowhere/x.csv}
+    argv: [gait, --gait, wave, --steps, "20", --csv, out.csv]
+    exit: 2
+    stderr: "out.csv: exists and is a symbolic link to nothing"
+  - id: train-out-fifo
+    about: "train --out onto a FIFO"
+    setup:
+      - {fifo: W.json}
+    argv: [train, --steps-per-gait, "1", --eval-steps, "1", --out, W.json]
+    exit: 2
+    stderr: "W.json: exists and is a FIFO"
+  - id: train-sidecar-fifo
+    about: "train --out W.json whose W.json.log.json is a FIFO (checked before training)"
+    setup:
+      - {fifo: W.json.log.json}
+    argv: [train, --steps-per-gait, "1", --eval-steps, "1", --out, W.json]
+    exit: 2
+    stderr: "W.json.log.json: exists and is a FIFO"
+  - id: train-weights-csv-symlink-to-fifo
+    about: "train --out W.json whose W.json.weights.csv links to a FIFO"
+    setup:
+      - {fifo: pipe}
+      - {symlink: W.json.weights.csv, to: pipe}
+    argv: [train, --steps-per-gait, "1", --eval-steps, "1", --out, W.json]
+    exit: 2
+    stderr: "W.json.weights.csv: exists and is a symbolic link to a FIFO"
+  - id: fm-eval-save-fifo
+    about: "fm eval --save onto a FIFO"
+    setup:
+      - {fifo: M.json}
+    argv: [fm, eval, --input, "{data}/InputData_4000.txt", --target, "{data}/TargetData_4000.txt",
+           --save, M.json]
+    exit: 2
+    stderr: "M.json: exists and is a FIFO"
+  - id: fm-predict-out-fifo
+    about: "fm predict --out onto a FIFO"
+    setup:
+      - {neurohex: [fm, eval, --input, "{data}/InputData_4000.txt", --target,
+                    "{data}/TargetData_4000.txt", --save, M.json]}
+      - {fifo: p.txt}
+    argv: [fm, predict, --model, M.json, --input, "{data}/InputData_4000.txt", --out, p.txt]
+    exit: 2
+    stderr: "p.txt: exists and is a FIFO"
+  - id: run-snapshot-fifo
+    about: "run --snapshot onto a FIFO"
+    setup:
+      - {fifo: s.png}
+    argv: [run, --no-adaptation, --steps, "2", --snapshot, "1:s.png", --out, out]
+    exit: 2
+    stderr: "s.png: exists and is a FIFO"
+  - id: run-out-summary-fifo
+    about: "run --out D whose D/summary.json is a FIFO"
+    setup:
+      - {mkdir: out}
+      - {fifo: out/summary.json}
+    argv: [run, --no-adaptation, --steps, "2", --out, out]
+    exit: 2
+    stderr: "out/summary.json: exists and is a FIFO"
+
+  # ---- height-field limits ------------------------------------------------------------------
+  - id: run-uneven-cell-1e-9
+    about: "uneven_cell_m 1e-9 (rows × cols overflowed int: a segfault)"
+    setup:
+      - {write: c.yaml, text: "world:\n  terrain:\n    uneven_cell_m: 1e-9\n"}
+    argv: [run, --scenario, uneven, --no-adaptation, --steps, "3", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "key 'uneven_cell_m' 1e-09 is outside"
+  - id: run-uneven-cell-1e-300
+    about: "uneven_cell_m 1e-300 (lround overflowed to a 1 × 1 field, status ok)"
+    setup:
+      - {write: c.yaml, text: "world:\n  terrain:\n    uneven_cell_m: 1e-300\n"}
+    argv: [run, --scenario, uneven, --no-adaptation, --steps, "3", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "key 'uneven_cell_m'"
+  - id: run-uneven-cells-too-many
+    about: "uneven_cell_m 1.5e-3 on a 20 m patch: 667 × 13334 cells (MuJoCo ran out of memory, its handler asked for Enter)"
+    setup:
+      - {write: c.yaml, text: "world:\n  terrain:\n    uneven_length_m: 20\n    uneven_cell_m: 1.5e-3\n"}
+    argv: [run, --scenario, uneven, --no-adaptation, --steps, "3", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "cells); at most 1e+06 cells"
+  - id: run-uneven-filter-too-long
+    about: "uneven_smoothing_m 1 over 3 mm cells: a box filter of ~10^11 additions (ran for hours)"
+    setup:
+      - {write: c.yaml, text: "world:\n  terrain:\n    uneven_cell_m: 3e-3\n    uneven_smoothing_m: 1.0\n"}
+    argv: [run, --scenario, uneven, --no-adaptation, --steps, "3", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "key 'uneven_smoothing_m' 1 over cells of 0.003 m"
+
+  # ---- duplicate YAML keys ------------------------------------------------------------------
+  - id: config-duplicate-key
+    about: "a config with seed twice (the first won silently)"
+    setup:
+      - {write: c.yaml, text: "seed: 1\nseed: 2\n"}
+    argv: [run, --no-adaptation, --steps, "2", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "c.yaml:2:1: duplicate key 'seed' (first at line 1)"
+  - id: config-duplicate-section
+    about: "a config with a second world: section (it was dropped whole)"
+    setup:
+      - {write: c.yaml, text: "world:\n  terrain:\n    gap_width_m: 0.2\nworld:\n  sensors:\n    noise_sigma: 0.1\n"}
+    argv: [run, --scenario, gap, --no-adaptation, --steps, "2", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "c.yaml:4:1: duplicate key 'world' (first at line 1)"
+  - id: config-duplicate-nested-key
+    about: "a duplicate key deep inside a section"
+    setup:
+      - {write: c.yaml, text: "world:\n  robot:\n    leg_kp_nm_per_rad: 20\n    leg_kp_nm_per_rad: 30\n"}
+    argv: [run, --no-adaptation, --steps, "2", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "c.yaml:4:5: duplicate key 'leg_kp_nm_per_rad' (first at line 3)"
+  - id: sweep-duplicate-parameter
+    about: "a sweep spec naming a parameter twice (results.csv said 20, the run used 30)"
+    setup:
+      - {write: s.yaml, text: "scenario: flat\nsteps: 3\nargs: [--no-adaptation]\nparameters:\n  world.robot.leg_kp_nm_per_rad: [20]\n  world.robot.leg_kp_nm_per_rad: [30]\n"}
+    argv: [sweep, --spec, s.yaml, --out, sw, --jobs, "1"]
+    exit: 2
+    stderr: "s.yaml:6:3: duplicate key 'world.robot.leg_kp_nm_per_rad' (first at line 5)"
+  - id: sweep-duplicate-top-key
+    about: "a sweep spec with steps twice"
+    setup:
+      - {write: s.yaml, text: "scenario: flat\nsteps: 3\nsteps: 4\nargs: [--no-adaptation]\n"}
+    argv: [sweep, --spec, s.yaml, --out, sw, --list]
+    exit: 2
+    stderr: "s.yaml:3:1: duplicate key 'steps'"
+
+  # ---- sweep parameters that the run's command line would override ---------------------------
+  - id: sweep-parameter-steps
+    about: "sweeping steps while the spec sets steps: (every run got --steps 3)"
+    setup:
+      - {write: s.yaml, text: "scenario: flat\nsteps: 3\nargs: [--no-adaptation]\nparameters:\n  steps: [2, 3]\n"}
+    argv: [sweep, --spec, s.yaml, --out, sw, --jobs, "1"]
+    exit: 2
+    stderr: "key 'parameters.steps': every run also gets --steps"
+  - id: sweep-parameter-seed
+    about: "sweeping seed as a parameter (every run got --seed from seeds:)"
+    setup:
+      - {write: s.yaml, text: "scenario: flat\nsteps: 3\nargs: [--no-adaptation]\nparameters:\n  seed: [5, 6]\n"}
+    argv: [sweep, --spec, s.yaml, --out, sw, --jobs, "1"]
+    exit: 2
+    stderr: "key 'parameters.seed': every run also gets --seed"
+  - id: sweep-parameter-scenario
+    about: "sweeping scenario as a parameter (every run got --scenario flat)"
+    setup:
+      - {write: s.yaml, text: "scenario: flat\nsteps: 3\nargs: [--no-adaptation]\nparameters:\n  scenario: [gap, obstacle]\n"}
+    argv: [sweep, --spec, s.yaml, --out, sw, --jobs, "1"]
+    exit: 2
+    stderr: "key 'parameters.scenario': every run also gets --scenario"
+  - id: sweep-parameter-gait
+    about: "sweeping gait while the spec sets gait:"
+    setup:
+      - {write: s.yaml, text: "scenario: flat\ngait: tripod\nsteps: 3\nargs: [--no-adaptation]\nparameters:\n  gait: [wave, caterpillar]\n"}
+    argv: [sweep, --spec, s.yaml, --out, sw, --jobs, "1"]
+    exit: 2
+    stderr: "key 'parameters.gait': every run also gets --gait"
+  - id: sweep-parameter-set-by-args
+    about: "sweeping gap width while args: holds --gap-width (both runs used 0.1)"
+    setup:
+      - {write: s.yaml, text: "scenario: gap\nsteps: 3\nargs: [--no-adaptation, --gap-width, \"0.1\"]\nparameters:\n  world.terrain.gap_width_m: [0.2, 0.3]\n"}
+    argv: [sweep, --spec, s.yaml, --out, sw, --jobs, "1"]
+    exit: 2
+    stderr: "key 'parameters.world.terrain.gap_width_m': every run also gets --gap-width (in `args:`)"
+  - id: sweep-args-own-option
+    about: "args: holding --seed, which the sweep passes itself"
+    setup:
+      - {write: s.yaml, text: "scenario: flat\nsteps: 3\nargs: [--no-adaptation, --seed, \"3\"]\n"}
+    argv: [sweep, --spec, s.yaml, --out, sw, --jobs, "1"]
+    exit: 2
+    stderr: "key 'args' holds --seed, which the sweep passes to every run itself"
+
+  # ---- duplicate points, reused and obstructed sweep folders ---------------------------------
+  - id: sweep-seeds-duplicate
+    about: "seeds: [1, 1] (reported 2 ran, wrote one row)"
+    setup:
+      - {write: s.yaml, text: "scenario: flat\nsteps: 3\nargs: [--no-adaptation]\nseeds: [1, 1]\n"}
+    argv: [sweep, --spec, s.yaml, --out, sw, --jobs, "1"]
+    exit: 2
+    stderr: "key 'seeds': seed 1 appears twice"
+  - id: sweep-values-duplicate
+    about: "a parameter value listed twice"
+    setup:
+      - {write: s.yaml, text: "scenario: flat\nsteps: 3\nargs: [--no-adaptation]\nparameters:\n  world.robot.leg_kp_nm_per_rad: [20, 20]\n"}
+    argv: [sweep, --spec, s.yaml, --out, sw, --list]
+    exit: 2
+    stderr: "value '20' appears twice"
+  - id: sweep-out-other-spec
+    about: "sweep --out reused with another spec (results.csv mixed both grids, index 0 twice)"
+    setup:
+      - {write: a.yaml, text: "scenario: flat\nsteps: 2\nargs: [--no-adaptation]\nparameters:\n  world.robot.leg_kp_nm_per_rad: [20]\n"}
+      - {write: b.yaml, text: "scenario: flat\nsteps: 2\nargs: [--no-adaptation]\nparameters:\n  world.robot.leg_kp_nm_per_rad: [30]\n"}
+      - {neurohex: [sweep, --spec, a.yaml, --out, sw, --jobs, "1"]}
+    argv: [sweep, --spec, b.yaml, --out, sw, --jobs, "1"]
+    exit: 2
+    stderr: "--out sw: the folder holds the results of another sweep grid"
+  - id: sweep-merge-different-grids
+    about: "sweep merge of two folders of different sweeps"
+    setup:
+      - {write: a.yaml, text: "scenario: flat\nsteps: 2\nargs: [--no-adaptation]\nparameters:\n  world.robot.leg_kp_nm_per_rad: [20]\n"}
+      - {write: b.yaml, text: "scenario: flat\nsteps: 2\nargs: [--no-adaptation]\nparameters:\n  world.robot.leg_kp_nm_per_rad: [30]\n"}
+      - {neurohex: [sweep, --spec, a.yaml, --out, swa, --jobs, "1"]}
+      - {neurohex: [sweep, --spec, b.yaml, --out, swb, --jobs, "1"]}
+    argv: [sweep, merge, swa, swb, --out, merged]
+    exit: 2
+    stderr: "sweep merge: swa and swb hold different sweep grids"
+  - id: sweep-runs-is-a-file
+    about: "sweep --out S where S/runs is a file (raw filesystem text, exit 1)"
+    setup:
+      - {write: s.yaml, text: "scenario: flat\nsteps: 2\nargs: [--no-adaptation]\n"}
+      - {write: S/runs, text: "x\n"}
+    argv: [sweep, --spec, s.yaml, --out, S, --jobs, "1"]
+    exit: 2
+    stderr: "--out S: cannot create the folder S/runs"
+
+  # ---- loaded networks outside their range ---------------------------------------------------
+  - id: fm-predict-model-state-huge
+    about: "a model whose reservoir state is 1e308 (a tanh state lies in [-1, 1]; predicted -nan, exit 0)"
+    setup:
+      - {neurohex: [fm, eval, --input, "{data}/InputData_4000.txt", --target,
+                    "{data}/TargetData_4000.txt", --save, M.json]}
+      - {json_set: M2.json, from: M.json, pointer: /state/x/0, value: "1e308"}
+    argv: [fm, predict, --model, M2.json, --input, "{data}/InputData_4000.txt", --out, p.txt]
+    exit: 2
+    stderr: "M2.json: state.x (a tanh state)[0]: 1e+308 is out of range"
+  - id: run-weights-state-huge
+    about: "weights whose leg R1 state is 1e308 (NaN errors in every row, status ok)"
+    setup:
+      - {weights: W.json}
+      - {json_set: S.json, from: W.json, pointer: /legs/R1/state/x/0, value: "1e308"}
+    argv: [run, --scenario, gap, --weights, S.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "legs.R1: state.x (a tanh state)[0]: 1e+308 is out of range"
+  - id: run-weights-readout-huge
+    about: "weights whose readout holds 1e308 (predictions of 1e306, silently)"
+    setup:
+      - {weights: W.json}
+      - {json_set: S.json, from: W.json, pointer: /legs/R2/weights/readout/0/0, value: "1e308"}
+    argv: [run, --scenario, gap, --weights, S.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "legs.R2: weights.readout: row 0[0]: 1e+308 is out of range"
+  - id: fm-predict-model-unknown-key
+    about: "a model with a key it does not have"
+    setup:
+      - {neurohex: [fm, eval, --input, "{data}/InputData_4000.txt", --target,
+                    "{data}/TargetData_4000.txt", --save, M.json]}
+      - {json_set: M2.json, from: M.json, pointer: /state/momentum, value: "1"}
+    argv: [fm, predict, --model, M2.json, --input, "{data}/InputData_4000.txt"]
+    exit: 2
+    stderr: "M2.json: state: unknown key 'momentum'"
+  - id: fm-predict-model-utf16
+    about: "a model file in UTF-16 (nlohmann's message echoed the raw byte 0xff)"
+    setup:
+      - {write: M.json, hex: "fffe7b000a00"}
+    argv: [fm, predict, --model, M.json, --input, "{data}/InputData_4000.txt"]
+    exit: 2
+    stderr: "last read: '\\xff'"
+  - id: run-weights-utf16
+    about: "a weights file in UTF-16"
+    setup:
+      - {write: W.json, hex: "fffe7b000a00"}
+    argv: [run, --scenario, gap, --weights, W.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "last read: '\\xff'"
+
+  # ---- weights: unknown keys, the recorded controller -----------------------------------------
+  - id: run-weights-extra-leg
+    about: "weights with a seventh leg R7"
+    setup:
+      - {weights: W.json}
+      - {json_set: S.json, from: W.json, pointer: /legs/R7, value: "{}"}
+    argv: [run, --scenario, gap, --weights, S.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "legs: unknown leg 'R7'"
+  - id: run-weights-unknown-top-key
+    about: "weights with an unknown top-level key"
+    setup:
+      - {weights: W.json}
+      - {json_set: S.json, from: W.json, pointer: /extra, value: "1"}
+    argv: [run, --scenario, gap, --weights, S.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "S.json: unknown key 'extra'"
+  - id: run-weights-leg-unknown-key
+    about: "weights whose leg L3 has an unknown key"
+    setup:
+      - {weights: W.json}
+      - {json_set: S.json, from: W.json, pointer: /legs/L3/extra, value: "1"}
+    argv: [run, --scenario, gap, --weights, S.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "legs.L3: model: unknown key 'extra'"
+  - id: run-weights-controller-yaml-corrupt
+    about: "weights whose recorded controller config is not YAML"
+    setup:
+      - {weights: W.json}
+      - {json_set: S.json, from: W.json, pointer: /meta/controller_yaml, value: "\"cpg: [\""}
+    argv: [run, --scenario, gap, --weights, S.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "S.json: meta.controller_yaml"
+  - id: run-weights-controller-yaml-unknown-key
+    about: "weights whose recorded controller config has a misspelt section"
+    setup:
+      - {weights: W.json}
+      - {json_set: S.json, from: W.json, pointer: /meta/controller_yaml, value: "\"cgp: {}\""}
+    argv: [run, --scenario, gap, --weights, S.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "unknown key 'cgp'"
+  - id: run-weights-controller-yaml-out-of-range
+    about: "weights whose recorded controller config is out of range"
+    setup:
+      - {weights: W.json}
+      - {json_set: S.json, from: W.json, pointer: /meta/controller_yaml, value: "\"integrator:\\n  warmup_steps: -5\\n\""}
+    argv: [run, --scenario, gap, --weights, S.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "S.json: meta.controller_yaml"
+  - id: run-weights-network-size-mismatch
+    about: "default weights (30 neurons) under a config that says 10 (config.yaml claimed the wrong size)"
+    setup:
+      - {weights: W.json}
+      - {write: c.yaml, text: "agent:\n  forward_model:\n    esn:\n      reservoir:\n        size: 10\n"}
+    argv: [run, --scenario, gap, --weights, W.json, --config, c.yaml, --steps, "2", --out, out]
+    exit: 2
+    stderr: "agent.forward_model.esn.reservoir.size: trained 30, this run 10"

@@ -6,6 +6,7 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
@@ -31,9 +32,11 @@ const fs::path kDoc = fs::path(NEUROHEX_SOURCE_DIR) / "docs" / "bad-inputs.md";
 constexpr std::size_t kMinCases = 40;
 /// sh reports a child killed by signal N as exit status 128 + N.
 constexpr int kFirstSignalStatus = 128;
-/// Text that only a leaked library exception or a crash would put on stderr.
-const std::vector<std::string> kLeaks = {"[json.exception",  "yaml-cpp",     "filesystem error",
-                                         "terminate called", "Segmentation", "Aborted"};
+/// Text that only a leaked library exception, a crash or MuJoCo's default handlers would put
+/// on stderr ("Object name =" is raw MuJoCo compiler text about the generated model).
+const std::vector<std::string> kLeaks = {
+    "[json.exception", "yaml-cpp",    "filesystem error", "terminate called", "Segmentation",
+    "Aborted",         "Press Enter", "Object name =",    "MUJOCO_LOG"};
 /// The commands (leading words of argv) the catalogue must cover.
 const std::vector<std::vector<std::string>> kCommands = {
     {"run"},    {"train"},     {"fm", "eval"}, {"fm", "predict"}, {"gait"},
@@ -164,6 +167,10 @@ void run_setup(const YAML::Node& step, const fs::path& cwd, const fs::path& capt
     write_bytes(path("truncate"), text.substr(0, step["bytes"].as<std::size_t>()));
   } else if (step["json_set"] || step["json_remove"]) {
     edit_json(step, cwd);
+  } else if (step["fifo"]) {
+    ASSERT_EQ(::mkfifo(path("fifo").c_str(), 0644), 0) << path("fifo");
+  } else if (step["symlink"]) {
+    fs::create_symlink(step["to"].as<std::string>(), path("symlink"));
   } else {
     FAIL() << "unknown setup step " << YAML::Dump(step);
   }
@@ -196,6 +203,13 @@ TEST_P(BadInput, IsRefusedWithItsMessage) {
       << r.err;
   for (const auto& leak : kLeaks) EXPECT_EQ(r.err.find(leak), std::string::npos) << r.err;
   EXPECT_EQ(trimmed(r.out), "") << "a bad input printed a result";
+  EXPECT_FALSE(fs::exists(cwd / "MUJOCO_LOG.TXT")) << "MuJoCo's default error handler ran";
+  for (const auto& step : c["setup"]) {  // a FIFO or a link in the way is never replaced
+    if (step["fifo"]) EXPECT_TRUE(fs::is_fifo(cwd / step["fifo"].as<std::string>()));
+    if (step["symlink"]) {
+      EXPECT_TRUE(fs::is_symlink(cwd / step["symlink"].as<std::string>()));
+    }
+  }
 }
 
 std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
