@@ -103,7 +103,7 @@ void write_and_sync(int fd, std::string_view content, const std::filesystem::pat
 std::filesystem::path write_destination(const std::filesystem::path& path) {
   struct stat link {};
   if (::lstat(path.c_str(), &link) != 0) {
-    if (errno == ENOENT) return path;
+    if (errno == ENOENT || errno == ENOTDIR) return path;  // the writer reports a bad folder
     throw InputError(fmt::format("{}: cannot write here: {}", path.string(), std::strerror(errno)));
   }
   if (S_ISREG(link.st_mode)) return path;
@@ -120,7 +120,10 @@ std::filesystem::path write_destination(const std::filesystem::path& path) {
   }
   std::error_code ec;
   auto resolved = std::filesystem::canonical(path, ec);
-  if (ec) throw InputError(fmt::format("{}: cannot resolve the link: {}", path.string(), ec.message()));
+  if (ec) {
+    throw InputError(
+        fmt::format("{}: cannot resolve the link: {}", path.string(), ec.message()));
+  }
   return resolved;
 }
 

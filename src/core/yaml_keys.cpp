@@ -4,6 +4,7 @@
 /// an alias bomb costs nothing) and refuses the second occurrence with its line.
 #include <fmt/format.h>
 #include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/mark.h>
 #include <yaml-cpp/parser.h>
 
 #include <map>

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "neurohex/core/error.hpp"
+#include "neurohex/core/escape.hpp"
 
 namespace neurohex::sim {
 
@@ -24,7 +25,7 @@ void record_warning(const char* message) {
 /// MuJoCo calls this on a fatal error and must not get control back: its default prints to
 /// stdout, appends to ./MUJOCO_LOG.TXT, waits for Enter and exits the process.
 [[noreturn]] void throw_mujoco_error(const char* message) {
-  throw NumericalError(fmt::format("MuJoCo: {}", printable(message ? message : "")));
+  throw NumericalError(fmt::format("MuJoCo: {}", escaped(message ? message : "")));
 }
 }  // namespace
 

@@ -38,6 +38,10 @@ constexpr int kMaxStairsSteps = 20;
 constexpr double kMaxRiseM = 0.3;
 constexpr double kMaxReliefM = 0.2;
 constexpr double kMaxSizeM = 20.0;
+// The smallest size of a terrain box: MuJoCo's compiler refuses boxes, planes and height
+// fields of (near) zero size with its own text about the generated MJCF, so the bound is
+// checked here first. 1 mm is far below any size that changes what the robot meets.
+constexpr double kMinSizeM = 1e-3;
 // Visual and safety constants of the MJCF.
 constexpr double kSideGroundM = 2.0;     // ground beside the uneven patch
 constexpr double kMinElevationM = 1e-4;  // MuJoCo needs a positive hfield elevation
@@ -159,25 +163,24 @@ TerrainKind parse_terrain(std::string_view name) {
 }
 
 void TerrainParams::validate(std::string_view where) const {
-  require_in(where, "feature_width_m", feature_width_m, 0.0, kMaxSizeM, Bounds::OpenLow);
+  require_in(where, "feature_width_m", feature_width_m, kMinSizeM, kMaxSizeM);
   require_in(where, "ground_friction", ground_friction, 0.0, 1.0, Bounds::OpenLow);
   require_in(where, "gap_width_m", gap_width_m, 0.0, kMaxGapWidthM);
-  require_in(where, "gap_floor_depth_m", gap_floor_depth_m, 0.0, kMaxSizeM, Bounds::OpenLow);
+  require_in(where, "gap_floor_depth_m", gap_floor_depth_m, kMinSizeM, kMaxSizeM);
   require_in(where, "platform_length_m", platform_length_m, 1.0, kMaxSizeM);
-  require_in(where, "obstacle_height_m", obstacle_height_m, 0.0, kMaxObstacleHeightM,
-             Bounds::OpenLow);
-  require_in(where, "obstacle_depth_m", obstacle_depth_m, 0.0, kMaxSizeM, Bounds::OpenLow);
+  require_in(where, "obstacle_height_m", obstacle_height_m, kMinSizeM, kMaxObstacleHeightM);
+  require_in(where, "obstacle_depth_m", obstacle_depth_m, kMinSizeM, kMaxSizeM);
   require_in(where, "stairs_steps", stairs_steps, 1, kMaxStairsSteps);
-  require_in(where, "stairs_rise_m", stairs_rise_m, 0.0, kMaxRiseM, Bounds::OpenLow);
-  require_in(where, "stairs_tread_m", stairs_tread_m, 0.0, kMaxSizeM, Bounds::OpenLow);
-  require_in(where, "stairs_landing_m", stairs_landing_m, 0.0, kMaxSizeM, Bounds::OpenLow);
+  require_in(where, "stairs_rise_m", stairs_rise_m, kMinSizeM, kMaxRiseM);
+  require_in(where, "stairs_tread_m", stairs_tread_m, kMinSizeM, kMaxSizeM);
+  require_in(where, "stairs_landing_m", stairs_landing_m, kMinSizeM, kMaxSizeM);
   require_in(where, "uneven_relief_m", uneven_relief_m, 0.0, kMaxReliefM);
-  require_in(where, "uneven_length_m", uneven_length_m, 0.0, kMaxSizeM, Bounds::OpenLow);
+  require_in(where, "uneven_length_m", uneven_length_m, 2 * kMinUnevenCellM, kMaxSizeM);
   require_in(where, "uneven_cell_m", uneven_cell_m, kMinUnevenCellM, uneven_length_m / 2);
   require_in(where, "uneven_smoothing_m", uneven_smoothing_m, 0.0, uneven_length_m);
   validate_uneven_work(where);
   require_in(where, "uneven_fade_m", uneven_fade_m, 0.0, uneven_length_m / 2);
-  require_in(where, "uneven_base_m", uneven_base_m, 0.0, kMaxSizeM, Bounds::OpenLow);
+  require_in(where, "uneven_base_m", uneven_base_m, kMinSizeM, kMaxSizeM);
 }
 
 void TerrainParams::validate_uneven_work(std::string_view where) const {
@@ -187,7 +190,7 @@ void TerrainParams::validate_uneven_work(std::string_view where) const {
   const double cells = rows * cols;
   if (cells > kMaxUnevenCells) {
     throw InputError(fmt::format(
-        "{}: key 'uneven_cell_m' {} makes a {:.0f} x {:.0f} height field ({:.3g} cells); at "
+        "{}: uneven_cell_m = {} makes a {:.0f} x {:.0f} height field ({:.3g} cells); at "
         "most {:.0g} cells: a cell of at least {:.3g} m for this feature_width_m and "
         "uneven_length_m",
         where, uneven_cell_m, rows, cols, cells, kMaxUnevenCells,
@@ -197,7 +200,7 @@ void TerrainParams::validate_uneven_work(std::string_view where) const {
   const double work = cells * side * side;
   if (work > kMaxUnevenFilterWork) {
     throw InputError(fmt::format(
-        "{}: key 'uneven_smoothing_m' {} over cells of {} m is a {:.0f}-cell box filter on {:.3g} "
+        "{}: uneven_smoothing_m = {} over cells of {} m is a {:.0f}-cell box filter on {:.3g} "
         "cells ({:.3g} additions); at most {:.0g}: smooth less or use larger cells",
         where, uneven_smoothing_m, uneven_cell_m, side, cells, work, kMaxUnevenFilterWork));
   }

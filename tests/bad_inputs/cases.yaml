@@ -958,14 +958,14 @@ cases:
       - {write: c.yaml, text: "world:\n  terrain:\n    uneven_cell_m: 1e-9\n"}
     argv: [run, --scenario, uneven, --no-adaptation, --steps, "3", --config, c.yaml, --out, out]
     exit: 2
-    stderr: "key 'uneven_cell_m' 1e-09 is outside"
+    stderr: "uneven_cell_m = 1e-09 is outside the allowed range [0.001, 1]"
   - id: run-uneven-cell-1e-300
     about: "uneven_cell_m 1e-300 (lround overflowed to a 1 × 1 field, status ok)"
     setup:
       - {write: c.yaml, text: "world:\n  terrain:\n    uneven_cell_m: 1e-300\n"}
     argv: [run, --scenario, uneven, --no-adaptation, --steps, "3", --config, c.yaml, --out, out]
     exit: 2
-    stderr: "key 'uneven_cell_m'"
+    stderr: "uneven_cell_m = 1e-300 is outside"
   - id: run-uneven-cells-too-many
     about: "uneven_cell_m 1.5e-3 on a 20 m patch: 667 × 13334 cells (MuJoCo ran out of memory, its handler asked for Enter)"
     setup:
@@ -979,7 +979,7 @@ cases:
       - {write: c.yaml, text: "world:\n  terrain:\n    uneven_cell_m: 3e-3\n    uneven_smoothing_m: 1.0\n"}
     argv: [run, --scenario, uneven, --no-adaptation, --steps, "3", --config, c.yaml, --out, out]
     exit: 2
-    stderr: "key 'uneven_smoothing_m' 1 over cells of 0.003 m"
+    stderr: "uneven_smoothing_m = 1 over cells of 0.003 m"
 
   # ---- duplicate YAML keys ------------------------------------------------------------------
   - id: config-duplicate-key
@@ -1212,3 +1212,47 @@ cases:
     argv: [run, --scenario, gap, --weights, W.json, --config, c.yaml, --steps, "2", --out, out]
     exit: 2
     stderr: "agent.forward_model.esn.reservoir.size: trained 30, this run 10"
+
+  # ---- in-range values that MuJoCo's compiler refused with raw text about the generated MJCF ----
+  - id: run-robot-segment-mass-tiny
+    about: "segment_mass_kg 1e-9 (MuJoCo: body mass is too small … Object name = R2_tibia)"
+    setup:
+      - {write: c.yaml, text: "world:\n  robot:\n    segment_mass_kg: 1e-9\n"}
+    argv: [run, --no-adaptation, --steps, "3", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "segment_mass_kg = 1e-09 is outside the allowed range [0.001, 10]"
+  - id: run-robot-segment-radius-tiny
+    about: "segment_radius_m 1e-12"
+    setup:
+      - {write: c.yaml, text: "world:\n  robot:\n    segment_radius_m: 1e-12\n"}
+    argv: [run, --no-adaptation, --steps, "3", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "segment_radius_m = 1e-12 is outside the allowed range [0.001, 1]"
+  - id: run-robot-torque-limit-tiny
+    about: "leg_torque_limit_nm 1e-12"
+    setup:
+      - {write: c.yaml, text: "world:\n  robot:\n    leg_torque_limit_nm: 1e-12\n"}
+    argv: [run, --no-adaptation, --steps, "3", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "leg_torque_limit_nm = 1e-12 is outside the allowed range"
+  - id: run-robot-range-empty
+    about: "tc_range {lo_deg 0, hi_deg 1e-12}: a joint range of no width"
+    setup:
+      - {write: c.yaml, text: "world:\n  robot:\n    tc_range: {lo_deg: 0, hi_deg: 1e-12}\n"}
+    argv: [run, --no-adaptation, --steps, "3", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "tc_range.hi_deg = 1e-12 is outside the allowed range [0.1, 90]"
+  - id: run-terrain-gap-floor-tiny
+    about: "gap_floor_depth_m 1e-12 (a box of no height)"
+    setup:
+      - {write: c.yaml, text: "world:\n  terrain:\n    gap_floor_depth_m: 1e-12\n"}
+    argv: [run, --scenario, gap, --no-adaptation, --steps, "3", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "gap_floor_depth_m = 1e-12 is outside the allowed range [0.001, 20]"
+  - id: run-terrain-stairs-rise-tiny
+    about: "stairs_rise_m 1e-12"
+    setup:
+      - {write: c.yaml, text: "world:\n  terrain:\n    stairs_rise_m: 1e-12\n"}
+    argv: [run, --scenario, stairs, --no-adaptation, --steps, "3", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "stairs_rise_m = 1e-12 is outside the allowed range [0.001, 0.3]"

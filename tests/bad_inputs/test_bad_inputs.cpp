@@ -181,6 +181,8 @@ std::string trimmed(const std::string& s) {
   return first == std::string::npos ? std::string() : s.substr(first);
 }
 
+bool clean_text(const std::string& s);
+
 class BadInput : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(BadInput, IsRefusedWithItsMessage) {
@@ -204,6 +206,7 @@ TEST_P(BadInput, IsRefusedWithItsMessage) {
   for (const auto& leak : kLeaks) EXPECT_EQ(r.err.find(leak), std::string::npos) << r.err;
   EXPECT_EQ(trimmed(r.out), "") << "a bad input printed a result";
   EXPECT_FALSE(fs::exists(cwd / "MUJOCO_LOG.TXT")) << "MuJoCo's default error handler ran";
+  EXPECT_TRUE(clean_text(r.err)) << "raw bytes on stderr: " << r.err;
   for (const auto& step : c["setup"]) {  // a FIFO or a link in the way is never replaced
     if (step["fifo"]) EXPECT_TRUE(fs::is_fifo(cwd / step["fifo"].as<std::string>()));
     if (step["symlink"]) {
@@ -245,6 +248,72 @@ TEST(Catalogue, bad_inputs_cover_every_command) {
     EXPECT_TRUE(covered) << "no case for " << words.front()
                          << (words.size() > 1 ? " " + words[1] : "");
   }
+}
+
+/// Bad-input cases that need a live process or a redirect, which the catalogue cannot express.
+TEST(Hardening, WriteErrorOnStdoutExitsWithOne) {
+  const fs::path scratch = scratch_dir("bad_inputs", true);
+  for (const std::string args : {"gait --gait wave --steps 20 --json", "run --no-adaptation "
+                                 "--steps 2 --json --out out"}) {
+    const auto r = run_in(scratch, args + " >/dev/full; echo $? >code.txt; true", scratch / "c");
+    EXPECT_EQ(trimmed(slurp(scratch / "code.txt")), "1\n") << args << ": " << r.err;
+    EXPECT_NE(r.err.find("cannot write the output to standard output"), std::string::npos)
+        << r.err;
+  }
+}
+
+TEST(Hardening, SecondWriterOfARunFolderIsRefusedNamingTheHolder) {
+  const fs::path scratch = scratch_dir("bad_inputs", true);
+  fs::create_directories(scratch / "out");
+  const int fd = ::open((scratch / "out" / ".neurohex.lock").c_str(), O_CREAT | O_RDWR, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  const std::string holder = "pid 4242 on host test-host, since unix time 0\n";
+  ASSERT_EQ(::write(fd, holder.data(), holder.size()), static_cast<ssize_t>(holder.size()));
+  const auto r = run_in(scratch, "run --no-adaptation --steps 2 --out out", scratch / "c");
+  ::close(fd);
+  EXPECT_EQ(r.code, kExitBadInput) << r.err;
+  EXPECT_NE(r.err.find("--out out: the folder is in use by another neurohex (pid 4242 on host "
+                       "test-host"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(scratch / "out" / "summary.json"));
+}
+
+TEST(Hardening, WeightsTrainedUnderOtherControllerParamsWarn) {
+  const fs::path scratch = scratch_dir("bad_inputs", true);
+  fs::copy_file(cached_weights(), scratch / "W.json");
+  write_bytes(scratch / "c.yaml", "agent:\n  cpg:\n    oscillator:\n      w_self: 1.6\n");
+  const auto r = run_in(
+      scratch, "run --scenario gap --weights W.json --config c.yaml --steps 2 --out out", scratch / "c");
+  EXPECT_NE(r.code, kExitBadInput) << r.err;
+  EXPECT_NE(r.err.find("warning: W.json was trained under other controller params: "
+                       "agent.cpg.oscillator.w_self: trained 1.4, this run 1.6"),
+            std::string::npos)
+      << r.err;
+  const auto same = run_in(scratch, "run --scenario gap --weights W.json --steps 2 --out out2",
+                           scratch / "d");
+  EXPECT_EQ(same.err.find("trained under other controller params"), std::string::npos) << same.err;
+}
+
+/// stderr of every case: valid UTF-8 without control bytes (a file's raw bytes are \xNN).
+bool clean_text(const std::string& s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    constexpr unsigned char kAsciiEnd = 0x80;
+    if (c < kAsciiEnd) {
+      if (c < ' ' && c != '\n' && c != '\t') return false;
+      ++i;
+      continue;
+    }
+    const std::size_t n = (c & 0xe0) == 0xc0 ? 2 : (c & 0xf0) == 0xe0 ? 3 : (c & 0xf8) == 0xf0 ? 4 : 0;
+    if (n == 0 || i + n > s.size()) return false;
+    for (std::size_t k = 1; k < n; ++k) {
+      if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return false;
+    }
+    i += n;
+  }
+  return true;
 }
 
 TEST(Catalogue, bad_inputs_doc_names_every_case) {

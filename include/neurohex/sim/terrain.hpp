@@ -66,11 +66,11 @@ struct TerrainParams {
   ///   the difference) and below the precision MuJoCo stores height-field data with (float);
   /// - at most 10⁶ cells (rows × cols): a 1000 × 1000 grid, 8 MB of heights here and 4 MB in
   ///   MuJoCo; the 2 m × 1 m default has 41 × 21;
-  /// - at most 10⁸ additions in the smoothing box filter (rows × cols × (2r + 1)²): about
-  ///   0.1 s of work (the default needs 7749).
+  /// - at most 10⁹ additions in the smoothing box filter (rows × cols × (2r + 1)²): about
+  ///   1 s of work (the default needs 7749; 3e-4 m cells needed 10¹², hours).
   static constexpr double kMinUnevenCellM = 1e-3;
   static constexpr double kMaxUnevenCells = 1e6;
-  static constexpr double kMaxUnevenFilterWork = 1e8;
+  static constexpr double kMaxUnevenFilterWork = 1e9;
 
   /// Throws InputError naming the key and its allowed range.
   void validate(std::string_view where) const;
