@@ -225,14 +225,11 @@ std::string joined(const std::vector<std::string>& items) {
 
 std::vector<std::string> check_weights_controller(const std::filesystem::path& path,
                                                   const ControllerParams& used) {
-  const json doc = parse_document(read_text_file(path), path.string());
+  const std::string text = read_text_file(path);
+  const LegNetworks networks = weights_from_json(text, path.string());  // every check first
+  const json doc = parse_document(text, path.string());
   ControllerParams network_params = used;
-  try {
-    network_params.forward_model.esn = reservoir::model_from_json(
-        doc.at("legs").at(std::string(leg_name(kAllLegs[0]))).dump(), path.string()).params();
-  } catch (const json::exception& e) {
-    fail(path.string(), fmt::format("malformed weights file: {}", escaped(untagged(e.what()))));
-  }
+  network_params.forward_model.esn = networks[0].params();
   const auto network = differences(flat(network_params), flat(used), kNetworkPrefix, true);
   if (!network.empty()) {
     fail(path.string(),

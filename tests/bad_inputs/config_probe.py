@@ -9,14 +9,15 @@ the `config.yaml` it saves (every number in it, lists element by element), so a 
 Params struct is probed without touching this file. Each case writes a config that sets only
 that key, picks the scenario the key belongs to (`world.terrain.gap_*` runs `gap`, …) and runs
 
-    neurohex run --scenario S --learn --steps 3 --config case.yaml --out out
+    neurohex run --scenario S --gait wave --learn --steps 3 --config case.yaml --out out
 
 in its own empty folder, under a time limit (TIME_LIMIT_S) and an address-space limit
 (MEMORY_LIMIT_BYTES, setrlimit). A case fails when the run
   - is killed by a signal or by the limits (a crash, a hang, memory exhaustion);
   - writes MuJoCo's MUJOCO_LOG.TXT or its "Press Enter" prompt, or anything on stdout;
   - prints a library's raw text on stderr (a leaked exception, MuJoCo compiler text);
-  - exits with 2 without naming the key in its message;
+  - exits with 2 without naming the key in its message (or, for a limit that depends on
+    another key, such as a range's `lo_deg` moving past `bj_normal_deg`, a key of the config);
   - exits with 1 without a summary.json (an error, not a failed experiment: a run that became
     unstable or missed its goal in 3 steps writes its summary and exits 1, which is a result);
   - exits with 0 or 1 with status "ok" and a NaN or Inf anywhere in series.csv.
@@ -106,26 +107,39 @@ def finite_series(path):
     return True
 
 
+def key_names(node):
+    """Every mapping key of the config (the names a message may give)."""
+    names = set()
+    if isinstance(node, dict):
+        for key, value in node.items():
+            names.add(str(key))
+            names |= key_names(value)
+    elif isinstance(node, list):
+        for value in node:
+            names |= key_names(value)
+    return names
+
+
 def run_case(cli, scratch, base, path, value):
     """Returns None when the case passes, else the reason."""
     folder = tempfile.mkdtemp(dir=scratch)
     try:
         with open(os.path.join(folder, "case.yaml"), "w", encoding="utf-8") as f:
             yaml.safe_dump(case_config(base, path, value), f)
-        argv = [cli, "run", "--scenario", scenario_for(path), "--learn", "--steps", STEPS,
-                "--config", "case.yaml", "--out", "out"]
+        argv = [cli, "run", "--scenario", scenario_for(path), "--gait", "wave", "--learn",
+                "--steps", STEPS, "--config", "case.yaml", "--out", "out"]
         try:
             r = subprocess.run(argv, cwd=folder, capture_output=True, text=True, errors="replace",
                                timeout=TIME_LIMIT_S, preexec_fn=limit_resources,
                                stdin=subprocess.DEVNULL, check=False)
         except subprocess.TimeoutExpired:
             return f"still running after {TIME_LIMIT_S} s"
-        return judge(r, folder, path)
+        return judge(r, folder, path, key_names(base))
     finally:
         shutil.rmtree(folder, ignore_errors=True)
 
 
-def judge(r, folder, path):
+def judge(r, folder, path, names):
     err = r.stderr.strip().replace("\n", " | ")[:300]
     if r.returncode < 0:
         return f"killed by signal {-r.returncode}: {err}"
@@ -136,7 +150,10 @@ def judge(r, folder, path):
             return f"raw library text ({leak!r}): {err}"
     if r.returncode == 2:
         leaf = str(path[-1]) if not isinstance(path[-1], int) else str(path[-2])
-        return None if leaf in r.stderr else f"exit 2 without naming '{leaf}': {err}"
+        if leaf in r.stderr:
+            return None
+        other = [n for n in names if f"{n} = " in r.stderr or f"'{n}'" in r.stderr]
+        return None if other else f"exit 2 without naming '{leaf}' or another key: {err}"
     summary = os.path.join(folder, "out", "summary.json")
     if r.returncode not in (0, 1):
         return f"exit {r.returncode}: {err}"
@@ -159,8 +176,8 @@ def main():
     scratch = tempfile.mkdtemp(prefix="neurohex_config_probe_")
     try:
         base_dir = os.path.join(scratch, "base")
-        r = subprocess.run([cli, "run", "--learn", "--steps", "1", "--out", base_dir],
-                           capture_output=True, text=True, check=False)
+        r = subprocess.run([cli, "run", "--gait", "wave", "--learn", "--steps", "1", "--out",
+                            base_dir], capture_output=True, text=True, check=False)
         if r.returncode != 0:
             sys.exit(f"the default run failed: {r.stderr}")
         with open(os.path.join(base_dir, "config.yaml"), encoding="utf-8") as f:
