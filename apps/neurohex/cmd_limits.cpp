@@ -3,6 +3,7 @@
 ///   neurohex limits --scenario gap|obstacle --weights W.json [--seeds K]
 ///                   [--ablation full|pure_cpg|no_reflexes|no_backbone|template] [--json]
 ///                   [--min M] [--max M] [--resolution M] [--threads N]
+///                   [--gap-depth M]
 /// Exit 0 = searched, 2 = bad input.
 #include <fmt/format.h>
 
@@ -25,6 +26,7 @@ struct LimitsArgs {
   std::string ablation = "pure_cpg";
   bool json = false;
   std::optional<double> min, max, resolution;
+  std::optional<double> gap_depth;
   int threads = 2;
 };
 
@@ -34,6 +36,7 @@ experiment::LimitsConfig build(const LimitsArgs& a) {
     throw InputError(fmt::format("--scenario {}: valid: gap, obstacle", a.scenario));
   c.base.scenario = sim::parse_terrain(a.scenario);
   c.base.weights = a.weights;
+  if (a.gap_depth) c.base.world.terrain.gap_floor_depth_m = *a.gap_depth;
   c.seeds = a.seeds;
   c.threads = a.threads;
   c.ablation = experiment::parse_ablation(a.ablation, "--ablation");
@@ -46,7 +49,12 @@ experiment::LimitsConfig build(const LimitsArgs& a) {
   } catch (const InputError& e) {
     throw InputError(fmt::format("--min/--max/--resolution: {}", e.what()));
   }
-  c.validate("limits");
+  try {
+    c.validate("limits");
+  } catch (const InputError& e) {
+    if (std::string(e.what()).find("gap_floor_depth_m") == std::string::npos) throw;
+    throw InputError(fmt::format("--gap-depth: {}", e.what()));
+  }
   return c;
 }
 
@@ -83,6 +91,8 @@ Registration reg{[](CLI::App& app) {
   sub->add_option("--min", a->min, "easiest size in m (default: gap 0, obstacle 0.01)");
   sub->add_option("--max", a->max, "hardest size in m (default: gap 0.35, obstacle 0.30)");
   sub->add_option("--resolution", a->resolution, "search step in m (default 0.005)");
+  sub->add_option("--gap-depth", a->gap_depth,
+                  "gap floor depth below the platform tops in m (default 0.3; trench: 0.11)");
   sub->add_option("--threads", a->threads, "runs at once (default 2)")->check(CLI::Range(1, 64));
   sub->callback([a] { run(*a); });
 }};

@@ -46,7 +46,7 @@ struct RunOptionsCli {
   std::vector<std::string> snapshots;
   bool json = false;
   bool keep_going = false;
-  std::optional<double> gap_width, obstacle_height, stairs_rise, stairs_tread, relief;
+  std::optional<double> gap_width, gap_depth, obstacle_height, stairs_rise, stairs_tread, relief;
   std::optional<int> stairs_steps;
 };
 
@@ -55,10 +55,13 @@ struct SizeOption {
   const char* option;
   const char* key;
 };
-constexpr SizeOption kSizeOptions[] = {
-    {"--gap-width", "gap_width_m"},       {"--obstacle-height", "obstacle_height_m"},
-    {"--stairs-steps", "stairs_steps"},   {"--stairs-rise", "stairs_rise_m"},
-    {"--stairs-tread", "stairs_tread_m"}, {"--relief", "uneven_relief_m"}};
+constexpr SizeOption kSizeOptions[] = {{"--gap-width", "gap_width_m"},
+                                       {"--gap-depth", "gap_floor_depth_m"},
+                                       {"--obstacle-height", "obstacle_height_m"},
+                                       {"--stairs-steps", "stairs_steps"},
+                                       {"--stairs-rise", "stairs_rise_m"},
+                                       {"--stairs-tread", "stairs_tread_m"},
+                                       {"--relief", "uneven_relief_m"}};
 
 experiment::RunConfig build_config(const RunOptionsCli& o) {
   experiment::RunConfig c;
@@ -92,6 +95,7 @@ experiment::RunConfig build_config(const RunOptionsCli& o) {
   }
   sim::TerrainParams& t = c.world.terrain;
   if (o.gap_width) t.gap_width_m = *o.gap_width;
+  if (o.gap_depth) t.gap_floor_depth_m = *o.gap_depth;
   if (o.obstacle_height) t.obstacle_height_m = *o.obstacle_height;
   if (o.stairs_steps) t.stairs_steps = *o.stairs_steps;
   if (o.stairs_rise) t.stairs_rise_m = *o.stairs_rise;
@@ -216,6 +220,9 @@ Registration reg{[](CLI::App& app) {
   sub->add_flag("--keep-going", o->keep_going,
                 "walk on to the time limit after success or a flip (default: stop there)");
   sub->add_option("--gap-width", o->gap_width, "gap width in m, [0, 1] (default 0.15)");
+  sub->add_option("--gap-depth", o->gap_depth,
+                  "depth of the floor below the platform tops in m, (0, 20] (default 0.3: a "
+                  "drop; the authors' trench: 0.11)");
   sub->add_option("--obstacle-height", o->obstacle_height,
                   "obstacle height in m, (0, 0.5] (default 0.15)");
   sub->add_option("--stairs-steps", o->stairs_steps, "number of steps, 1…20 (default 4)");

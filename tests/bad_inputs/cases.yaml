@@ -72,6 +72,11 @@ cases:
     argv: [run, --scenario, gap, --no-adaptation, --steps, "2", --gap-width, nan, --out, out]
     exit: 2
     stderr: "gap-width"
+  - id: run-gap-depth-zero
+    about: "--gap-depth outside (0, 20] m"
+    argv: [run, --scenario, gap, --no-adaptation, --steps, "2", --gap-depth, "0", --out, out]
+    exit: 2
+    stderr: "--gap-depth"
   - id: run-obstacle-height-zero
     about: "--obstacle-height outside (0, 0.5] m"
     argv: [run, --scenario, obstacle, --no-adaptation, --steps, "2", --obstacle-height, "0",
@@ -674,6 +679,11 @@ cases:
     argv: [limits, --scenario, gap, --ablation, legs]
     exit: 2
     stderr: "--ablation legs: unknown ablation"
+  - id: limits-gap-depth-negative
+    about: "--gap-depth outside (0, 20] m"
+    argv: [limits, --scenario, gap, --gap-depth, "-0.1"]
+    exit: 2
+    stderr: "--gap-depth"
   - id: limits-seeds-zero
     about: "--seeds 0 (allowed: 1…1000)"
     argv: [limits, --scenario, gap, --seeds, "0"]
