@@ -69,6 +69,8 @@ def effective_radius(esn, u, states):
 def evaluate(u, d, seed, ip_passes=0, with_diagnostics=False, **params):
     """Held-out NRMSE of a fresh network (and, with_diagnostics, a dict of diagnostics)."""
     n = nh.train_length(len(u), TRAIN_FRACTION)
+    if ip_passes > 0:  # IP runs exactly the passes, then stays frozen while the readout trains
+        params = {**params, "ip_schedule": "warmup", "ip_warmup_steps": ip_passes * n}
     esn = nh.Reservoir(seed=seed, **params)
     for _ in range(ip_passes):
         esn.run(u[:n])

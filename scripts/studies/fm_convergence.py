@@ -32,6 +32,8 @@ SETTINGS = {
     "λ 0.999": {"rls_forgetting": 0.999},
     "λ 1 (no forgetting)": {"rls_forgetting": 1.0},
     "λ 0.999, β 1": {"rls_forgetting": 0.999, "rls_beta": 1.0},
+    "λ 0.999, β 1e-8": {"rls_forgetting": 0.999, "rls_beta": 1e-8},
+    "λ 1, β 1e-8": {"rls_forgetting": 1.0, "rls_beta": 1e-8},
     "λ 0.99, input scale 0.5": {"input_scale": 0.5},
     "λ 0.999, input scale 0.5": {"rls_forgetting": 0.999, "input_scale": 0.5},
 }

@@ -30,20 +30,20 @@ SETTINGS = {
     # the library's IP default: Weibull k = 2, λ_W = 0.3, η = 5e-4 during the first 800 steps
     "weibull k2 warm-up 800": ({"ip_rule": "weibull"}, 0),
     # the same target, adapted to convergence (5 passes at η = 2e-3, then frozen)
-    "weibull k2 converged": ({"ip_rule": "weibull", "ip_eta": 2e-3,
-                              "ip_warmup_steps": 10**6}, 5),
+    "weibull k2 converged": ({"ip_rule": "weibull", "ip_eta": 2e-3}, 5),
     # Schrauwen et al.'s Gaussian with their σ = 0.2, converged
-    "gaussian σ0.2 converged": ({"ip_rule": "gaussian", "ip_eta": 2e-3,
-                                 "ip_warmup_steps": 10**6}, 5),
+    "gaussian σ0.2 converged": ({"ip_rule": "gaussian", "ip_eta": 2e-3}, 5),
     # a narrow Weibull (k = 10, λ_W = 0.5: y centred near 0, spread ≈ 0.1), converged
     "weibull k10 λ0.5 converged": ({"ip_rule": "weibull", "ip_weibull_shape": 10.0,
-                                    "ip_weibull_scale": 0.5, "ip_eta": 2e-3,
-                                    "ip_warmup_steps": 10**6}, 5),
+                                    "ip_weibull_scale": 0.5, "ip_eta": 2e-3}, 5),
     # a narrow Gaussian σ = 0.05, as a model parameter: IP alone for the first 1600 training
     # steps at η = 2e-3, then the readout trains on the other 1600 (no pre-passes)
     "gaussian σ0.05 warmup_first 1600": ({"ip_rule": "gaussian", "ip_gaussian_std": 0.05,
                                           "ip_eta": 2e-3, "ip_schedule": "warmup_first",
                                           "ip_warmup_steps": 1600}, 0),
+    # the same target adapted to convergence by 5 unsupervised passes instead
+    "gaussian σ0.05 converged": ({"ip_rule": "gaussian", "ip_gaussian_std": 0.05,
+                                  "ip_eta": 2e-3}, 5),
     # which of gain a and bias b does the work: the same setting with b held at 0 (gain only)
     # or a held at 1 (bias only), through their clamping bounds
     "gaussian σ0.05 warmup_first gain only": ({"ip_rule": "gaussian", "ip_gaussian_std": 0.05,

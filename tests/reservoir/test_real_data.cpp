@@ -89,5 +89,51 @@ TEST_F(RealData, BothLeakConventionsAndPaperSumReadoutRun) {
   EXPECT_DOUBLE_EQ(single_output.median, gated.median);
 }
 
+/// Median held-out NRMSE over seeds 1..5 at one spectral radius.
+double median_at_radius(EsnParams params, double radius) {
+  const auto in = read_series(data_dir() / "InputData_4000.txt");
+  const auto tg = read_series(data_dir() / "TargetData_4000.txt");
+  params.reservoir.spectral_radius = radius;
+  std::vector<double> scores;
+  for (std::uint64_t s = 1; s <= 5; ++s)
+    scores.push_back(evaluate_split(params, s, in, tg, 0.8).nrmse);
+  return quantile(scores, 0.5);
+}
+
+/// The IP setting of docs/reservoir.md under which the error no longer depends on the spectral
+/// radius: a narrow Gaussian target (σ = 0.05), IP alone for the first 1600 training steps.
+EsnParams homeostatic_ip() {
+  EsnParams p;
+  p.ip.rule = IpRule::Gaussian;
+  p.ip.gaussian_std = 0.05;
+  p.ip.eta = 2e-3;
+  p.ip.schedule = IpSchedule::WarmupFirst;
+  p.ip.warmup_steps = 1600;
+  return p;
+}
+
+TEST_F(RealData, NarrowGaussianIpMakesTheErrorIndependentOfTheSpectralRadius) {
+  std::vector<double> with_ip;
+  for (const double r : {0.95, 1.2, 1.5}) with_ip.push_back(median_at_radius(homeostatic_ip(), r));
+  const auto [lo, hi] = std::minmax_element(with_ip.begin(), with_ip.end());
+  std::cout << "narrow Gaussian IP, SR 0.95/1.2/1.5: " << with_ip[0] << " " << with_ip[1] << " "
+            << with_ip[2] << "\n";
+  EXPECT_LE(*hi - *lo, 0.03);  // flat (the paper's Fig. 3a)
+  EXPECT_LE(*hi, 0.13);        // and as good as IP off at the paper's 0.95 (≈ 0.11)
+  // Without IP the same radii are far apart: the test could fail.
+  EXPECT_GT(median_at_radius(EsnParams{}, 1.5), 0.5);
+}
+
+TEST_F(RealData, WideWeibullIpConvergesToAChaoticNetwork) {
+  // The Weibull target k = 2, λ_W = 0.3 asks for an output spread the weak input cannot drive;
+  // adapted to convergence, IP raises the gains past the edge of chaos at every radius.
+  EsnParams p;
+  p.ip.rule = IpRule::Weibull;
+  p.ip.eta = 2e-3;
+  p.ip.schedule = IpSchedule::WarmupFirst;
+  p.ip.warmup_steps = 1600;
+  EXPECT_GT(median_at_radius(p, 0.95), 1.5 * median_at_radius(homeostatic_ip(), 0.95));
+}
+
 }  // namespace
 }  // namespace neurohex::reservoir
