@@ -87,6 +87,20 @@ def evaluate(u, d, seed, ip_passes=0, with_diagnostics=False, **params):
                    "mean_gain": float(a.mean()), "mean_bias": float(b.mean())}
 
 
+def parse_sets(items):
+    """["leak=0.3", "ip_rule=gaussian"] → {"leak": 0.3, "ip_rule": "gaussian"}."""
+    out = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep:
+            sys.exit(f"--set {item}: expected KEY=VALUE")
+        try:
+            out[key] = float(value) if key != "size" else int(value)
+        except ValueError:
+            out[key] = value
+    return out
+
+
 def quartiles(values):
     v = np.asarray(values, dtype=float)
     return float(np.median(v)), float(np.percentile(v, 25)), float(np.percentile(v, 75))

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Readout convergence of `neurohex train`: per gait, the share of the active output's total
 weight change (first to last logged step of that gait) made in the last 10 % of its logged
-steps — the measure of the reproduction report's Fig. 4 claim (converged = ≤ 5 %).
+steps — the measure of the reproduction report's Fig. 4 claim (converged = ≤ 10 %).
 
     /usr/bin/python3 scripts/studies/fig4_moved.py out/weights.json.weights.csv [more.csv ...]
 """

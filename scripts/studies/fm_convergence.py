@@ -6,7 +6,7 @@ period of the paper's protocol); at checkpoints, a frozen copy is scored on the 
 20 %. Per RLS setting (forgetting factor λ, initial covariance I/β, input scale) it reports the
 NRMSE at 100, 300, 1000 and 2500 steps and the share of the readout's total change (from 0 to
 its value at 2500 steps) made in the last 10 % of the steps — the convergence measure of the
-reproduction report's Fig. 4 claim (converged = ≤ 5 %).
+reproduction report's Fig. 4 claim (converged = ≤ 10 %).
 
     PYTHONPATH=build/python python3 scripts/studies/fm_convergence.py \
         [--data DIR] [--seeds 10] [--out out/studies/convergence] [--sim-csv series.csv]

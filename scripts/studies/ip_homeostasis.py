@@ -7,7 +7,8 @@ held-out NRMSE and where IP left the network: the effective spectral radius (of 
 linearisation diag(a·(1 − y²))·W), the mean gain a and the spread of the neuron outputs.
 
     PYTHONPATH=build/python python3 scripts/studies/ip_homeostasis.py \
-        [--data DIR] [--seeds 10] [--out out/studies/ip] [--sim-csv series.csv]
+        [--data DIR] [--seeds 10] [--out out/studies/ip] [--sim-csv series.csv] \
+        [--settings NAME,NAME] [--set leak=0.3]
 
 Writes OUT/ip_homeostasis.csv (one row per run), OUT/ip_homeostasis.md (median table) and
 OUT/ip_homeostasis.png (NRMSE and effective radius against the spectral radius).
@@ -106,18 +107,22 @@ def plot(rows, series, settings, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(len(series), 2, figsize=(12, 4.2 * len(series)), squeeze=False)
+    fig, axes = plt.subplots(len(series), 2, figsize=(13, 4.4 * len(series)), squeeze=False)
+    colours = plt.get_cmap("tab10").colors
     for i, data in enumerate(series):
-        for name in settings:
+        for k, name in enumerate(settings):
             q = [st.quartiles([r["nrmse"] for r in rows if r["data"] == data and
                                r["setting"] == name and r["spectral_radius"] == sr])
                  for sr in RADII]
             med = [x[0] for x in q]
-            line, = axes[i][0].plot(RADII, med, marker="o", ms=3, label=name)
-            axes[i][0].fill_between(RADII, [x[1] for x in q], [x[2] for x in q],
-                                    color=line.get_color(), alpha=0.12)
-            axes[i][1].plot(RADII, medians(rows, data, name, "effective_radius"), marker="o",
-                            ms=3, color=line.get_color())
+            style = "--" if k >= len(colours) else "-"
+            line, = axes[i][0].plot(RADII, med, style, marker="o", ms=3, label=name,
+                                    color=colours[k % len(colours)])
+            if name.startswith(("off", "gaussian σ0.05 warmup_first 1600")):
+                axes[i][0].fill_between(RADII, [x[1] for x in q], [x[2] for x in q],
+                                        color=line.get_color(), alpha=0.15)
+            axes[i][1].plot(RADII, medians(rows, data, name, "effective_radius"), style,
+                            marker="o", ms=3, color=line.get_color())
         axes[i][0].set_yscale("log")
         axes[i][0].set_xlabel("spectral radius of W")
         axes[i][0].set_ylabel("held-out NRMSE (median, quartiles)")
@@ -126,9 +131,23 @@ def plot(rows, series, settings, path):
         axes[i][1].set_xlabel("spectral radius of W")
         axes[i][1].set_ylabel("effective radius after IP")
         axes[i][1].set_title(f"{data}: where IP leaves the network")
-    axes[0][0].legend(fontsize=7)
+    axes[0][1].legend(*axes[0][0].get_legend_handles_labels(), fontsize=7, loc="lower right")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
+
+
+def read_rows(path):
+    """Rows, series names and setting names of a CSV this script wrote."""
+    import csv
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    for r in rows:
+        for k in r:
+            if k not in ("data", "setting"):
+                r[k] = float(r[k])
+    series = list(dict.fromkeys(r["data"] for r in rows))
+    settings = list(dict.fromkeys(r["setting"] for r in rows))
+    return rows, series, settings
 
 
 def main():
@@ -138,6 +157,10 @@ def main():
     ap.add_argument("--out", default="out/studies/ip", help="output folder")
     ap.add_argument("--sim-csv", help="series.csv of a `neurohex run` (simulated R1 leg)")
     ap.add_argument("--settings", help="comma-separated subset of the setting names")
+    ap.add_argument("--replot", action="store_true",
+                    help="only redraw OUT/ip_homeostasis.png and the table from the CSV")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="a Reservoir keyword for every setting, e.g. leak=0.3 (repeatable)")
     a = ap.parse_args()
     if a.seeds < 1:
         sys.exit("--seeds must be at least 1")
@@ -148,12 +171,19 @@ def main():
         if unknown:
             sys.exit(f"--settings: unknown {unknown}; valid: {list(SETTINGS)}")
         settings = {n: SETTINGS[n] for n in names}
+    base_params = st.parse_sets(a.set)
+    settings = {n: ({**base_params, **p}, k) for n, (p, k) in settings.items()}
     series = {"real 4000": st.real_series(st.data_dir(a.data))}
     if a.sim_csv:
         series["simulated R1"] = st.sim_series(a.sim_csv)
     os.makedirs(a.out, exist_ok=True)
-    rows = run(series, a.seeds, settings)
     base = os.path.join(a.out, "ip_homeostasis")
+    if a.replot:
+        rows, series, settings = read_rows(base + ".csv")
+        print(table(rows, series, settings))
+        plot(rows, series, settings, base + ".png")
+        return
+    rows = run(series, a.seeds, settings)
     with open(base + ".csv", "w") as f:
         keys = list(rows[0])
         f.write(",".join(keys) + "\n")
