@@ -17,7 +17,6 @@ import argparse
 import os
 import sys
 
-
 sys.path.insert(0, os.path.dirname(__file__))
 import esn_study as st  # noqa: E402
 
