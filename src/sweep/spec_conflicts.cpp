@@ -29,6 +29,7 @@ constexpr OptionKey kRunOptionKeys[] = {
     {"--ablate", "agent.ablation"},
     {"--forward-model", "agent.forward_model.predictor"},
     {"--gap-width", "world.terrain.gap_width_m"},
+    {"--gap-depth", "world.terrain.gap_floor_depth_m"},
     {"--obstacle-height", "world.terrain.obstacle_height_m"},
     {"--stairs-steps", "world.terrain.stairs_steps"},
     {"--stairs-rise", "world.terrain.stairs_rise_m"},

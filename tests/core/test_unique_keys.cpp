@@ -45,8 +45,16 @@ TEST(UniqueKeys, ComplexKeysAndAliasesDoNotConfuseTheWalk) {
 TEST(UniqueKeys, AliasBombIsCheap) {
   std::string text = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
   for (int i = 1; i < 30; ++i) {
-    text += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
-    for (int j = 0; j < 10; ++j) text += std::string(j ? ", " : "") + "*a" + std::to_string(i - 1);
+    const std::string name = "a" + std::to_string(i);
+    text += name;
+    text += ": &";
+    text += name;
+    text += " [";
+    const std::string previous = std::to_string(i - 1);
+    for (int j = 0; j < 10; ++j) {
+      text += j == 0 ? "*a" : ", *a";
+      text += previous;
+    }
     text += "]\n";
   }
   EXPECT_NO_THROW(require_unique_keys(text, "bomb.yaml"));  // 10^30 nodes if expanded
