@@ -73,7 +73,10 @@ void IpParams::validate(std::string_view where) const {
 }
 
 void RlsParams::validate(std::string_view where) const {
-  require_in(where, "forgetting", forgetting, 0.0, 1.0, Bounds::OpenLow);
+  // Below 0.5 the covariance more than doubles per step in every direction the input does
+  // not excite; at 1e-300 the first step overflows it (found by the config probe).
+  constexpr double kMinForgetting = 0.5;
+  require_in(where, "forgetting", forgetting, kMinForgetting, 1.0);
   require_positive(where, "beta", beta);
   require_in(where, "max_covariance_ratio", max_covariance_ratio, 1.0, kHuge, Bounds::Closed);
   require_in(where, "regularization", regularization, 0.0, kHuge, Bounds::Closed);

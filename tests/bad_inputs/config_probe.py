@@ -5,7 +5,7 @@ huge, a negative, a zero and a tiny value and to NaN, through a short `neurohex 
     tests/bad_inputs/config_probe.py --cli build/apps/neurohex/neurohex [--jobs 2] [--only KEY]
 
 The keys are not listed by hand: the script runs `neurohex run` once with the defaults and walks
-the `config.yaml` it saves (every number in it, lists element by element), so a key added to any
+the `config.yaml` it saves (every number in it; of a list, its first item), so a key added to any
 Params struct is probed without touching this file. Each case writes a config that sets only
 that key, picks the scenario the key belongs to (`world.terrain.gap_*` runs `gap`, …) and runs
 
@@ -53,9 +53,10 @@ def numeric_leaves(node, path=()):
     if isinstance(node, dict):
         for key, value in node.items():
             yield from numeric_leaves(value, path + (key,))
-    elif isinstance(node, list):
-        for i, value in enumerate(node):
-            yield from numeric_leaves(value, path + (i,))
+    elif isinstance(node, list) and node:
+        # the first item stands for the list (its items share one check; probing all of the
+        # CPG's per-leg lists would triple the probe's time for no new case)
+        yield from numeric_leaves(node[0], path + (0,))
     elif isinstance(node, (int, float)) and not isinstance(node, bool):
         yield path, node
 

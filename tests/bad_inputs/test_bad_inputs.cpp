@@ -208,7 +208,9 @@ TEST_P(BadInput, IsRefusedWithItsMessage) {
   EXPECT_FALSE(fs::exists(cwd / "MUJOCO_LOG.TXT")) << "MuJoCo's default error handler ran";
   EXPECT_TRUE(clean_text(r.err)) << "raw bytes on stderr: " << r.err;
   for (const auto& step : c["setup"]) {  // a FIFO or a link in the way is never replaced
-    if (step["fifo"]) EXPECT_TRUE(fs::is_fifo(cwd / step["fifo"].as<std::string>()));
+    if (step["fifo"]) {
+      EXPECT_TRUE(fs::is_fifo(cwd / step["fifo"].as<std::string>()));
+    }
     if (step["symlink"]) {
       EXPECT_TRUE(fs::is_symlink(cwd / step["symlink"].as<std::string>()));
     }
