@@ -1,5 +1,6 @@
 /// Duplicate mapping keys in YAML are refused with the file, line and key; aliases are events,
 /// not expansions, so an alias bomb stays cheap.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <string>
@@ -43,18 +44,12 @@ TEST(UniqueKeys, ComplexKeysAndAliasesDoNotConfuseTheWalk) {
 }
 
 TEST(UniqueKeys, AliasBombIsCheap) {
+  constexpr int kLevels = 30;
+  constexpr int kFanOut = 10;
   std::string text = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
-  for (int i = 1; i < 30; ++i) {
-    const std::string name = "a" + std::to_string(i);
-    text += name;
-    text += ": &";
-    text += name;
-    text += " [";
-    const std::string previous = std::to_string(i - 1);
-    for (int j = 0; j < 10; ++j) {
-      text += j == 0 ? "*a" : ", *a";
-      text += previous;
-    }
+  for (int i = 1; i < kLevels; ++i) {
+    text += fmt::format("a{0}: &a{0} [*a{1}", i, i - 1);
+    for (int j = 1; j < kFanOut; ++j) text += fmt::format(", *a{}", i - 1);
     text += "]\n";
   }
   EXPECT_NO_THROW(require_unique_keys(text, "bomb.yaml"));  // 10^30 nodes if expanded
