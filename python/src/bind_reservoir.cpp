@@ -137,9 +137,10 @@ Esn make_esn(int inputs, int outputs, std::uint64_t seed, const py::kwargs& kwar
 void require_finite(std::span<const double> values, std::string_view what) {
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (!std::isfinite(values[i])) {
-      throw NumericalError(fmt::format("{}: value {} is {} (inputs and targets must be finite; "
-                                       "the network was not changed)",
-                                       what, i, values[i]));
+      throw NumericalError(
+          fmt::format("{}: value {} is {} (inputs and targets must be finite; "
+                      "the network was not changed)",
+                      what, i, values[i]));
     }
   }
 }

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <map>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "neurohex/control/controller.hpp"
 #include "neurohex/core/atomic_file.hpp"
@@ -57,8 +57,8 @@ void check_known_keys(const json& doc, std::string_view source) {
     const bool is_leg = std::any_of(kAllLegs.begin(), kAllLegs.end(),
                                     [&](Leg leg) { return leg_name(leg) == key; });
     if (!is_leg) {
-      fail(source,
-           fmt::format("legs: unknown leg '{}'; the legs are R1, R2, R3, L1, L2, L3", printable(key)));
+      fail(source, fmt::format("legs: unknown leg '{}'; the legs are R1, R2, R3, L1, L2, L3",
+                               printable(key)));
     }
   }
 }
@@ -180,8 +180,9 @@ void flatten(const YAML::Node& node, const std::string& prefix,
              std::map<std::string, std::string>& out) {
   if (node.IsMap()) {
     for (const auto& item : node) {
-      flatten(item.second, prefix.empty() ? item.first.as<std::string>()
-                                          : prefix + "." + item.first.as<std::string>(),
+      flatten(item.second,
+              prefix.empty() ? item.first.as<std::string>()
+                             : prefix + "." + item.first.as<std::string>(),
               out);
     }
     return;

@@ -121,8 +121,7 @@ std::filesystem::path write_destination(const std::filesystem::path& path) {
   std::error_code ec;
   auto resolved = std::filesystem::canonical(path, ec);
   if (ec) {
-    throw InputError(
-        fmt::format("{}: cannot resolve the link: {}", path.string(), ec.message()));
+    throw InputError(fmt::format("{}: cannot resolve the link: {}", path.string(), ec.message()));
   }
   return resolved;
 }

@@ -49,8 +49,8 @@ FolderLock::FolderLock(const std::filesystem::path& dir, std::string_view what) 
   const auto path = dir / kFolderLockName;
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
   if (fd_ < 0) {
-    throw InputError(
-        fmt::format("{}: cannot create the lock file {}: {}", what, path.string(), std::strerror(errno)));
+    throw InputError(fmt::format("{}: cannot create the lock file {}: {}", what, path.string(),
+                                 std::strerror(errno)));
   }
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;

@@ -62,9 +62,9 @@ class UniqueKeys : public YAML::EventHandler {
     if (map.expect_key && scalar != nullptr) {
       const auto [it, fresh] = map.keys.emplace(*scalar, mark.line + 1);
       if (!fresh) {
-        throw InputError(fmt::format(
-            "{}:{}:{}: duplicate key '{}' (first at line {}); each key may appear once", source_,
-            mark.line + 1, mark.column + 1, printable(*scalar), it->second));
+        throw InputError(
+            fmt::format("{}:{}:{}: duplicate key '{}' (first at line {}); each key may appear once",
+                        source_, mark.line + 1, mark.column + 1, printable(*scalar), it->second));
       }
     }
     map.expect_key = !map.expect_key;

@@ -196,8 +196,8 @@ Eigen::VectorXd vector_from_json(const json& v, Eigen::Index size, double bound,
   return out;
 }
 
-Eigen::MatrixXd matrix_from_json(const json& v, Eigen::Index rows, Eigen::Index cols,
-                                 double bound, std::string_view source, const std::string& where) {
+Eigen::MatrixXd matrix_from_json(const json& v, Eigen::Index rows, Eigen::Index cols, double bound,
+                                 std::string_view source, const std::string& where) {
   if (!v.is_array()) fail(source, where, "must be a list of rows");
   if (static_cast<Eigen::Index>(v.size()) != rows) {
     fail(source, where, fmt::format("has {} rows, expected {}", v.size(), rows));
@@ -205,8 +205,7 @@ Eigen::MatrixXd matrix_from_json(const json& v, Eigen::Index rows, Eigen::Index 
   Eigen::MatrixXd out(rows, cols);
   for (Eigen::Index r = 0; r < rows; ++r) {
     const std::string row_where = fmt::format("{}: row {}", where, r);
-    out.row(r) =
-        vector_from_json(v[static_cast<std::size_t>(r)], cols, bound, source, row_where);
+    out.row(r) = vector_from_json(v[static_cast<std::size_t>(r)], cols, bound, source, row_where);
   }
   return out;
 }
@@ -240,9 +239,9 @@ void check_symmetric(const Eigen::MatrixXd& m, std::string_view source, const st
 
 Esn esn_from_document(const json& doc, std::string_view source) {
   check_header(doc, source);
-  require_known_keys(doc,
-                     {"format", "version", "seed", "inputs", "outputs", "params", "weights", "state"},
-                     source, "model");
+  require_known_keys(
+      doc, {"format", "version", "seed", "inputs", "outputs", "params", "weights", "state"}, source,
+      "model");
   const int inputs = positive_int(doc, source, "inputs");
   const int outputs = positive_int(doc, source, "outputs");
   const json& seed = member(doc, source, "model", "seed");
@@ -260,8 +259,8 @@ Esn esn_from_document(const json& doc, std::string_view source) {
                      source, "weights");
   constexpr double kW = kMaxWeightMagnitude;
   Reservoir reservoir(params.reservoir,
-                      matrix_from_json(member(w, source, "weights", "input_weights"), n, inputs,
-                                       kW, source, "weights.input_weights"),
+                      matrix_from_json(member(w, source, "weights", "input_weights"), n, inputs, kW,
+                                       source, "weights.input_weights"),
                       matrix_from_json(member(w, source, "weights", "weights"), n, n, kW, source,
                                        "weights.weights"));
   reservoir.gain() =

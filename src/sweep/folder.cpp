@@ -48,8 +48,8 @@ std::string recorded_fingerprint(const fs::path& dir) {
   try {
     return nlohmann::json::parse(read_text_file(record)).at("grid").get<std::string>();
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(fmt::format("{}: not a sweep record: {}", record.string(),
-                                 escaped(untagged(e.what()))));
+    throw InputError(
+        fmt::format("{}: not a sweep record: {}", record.string(), escaped(untagged(e.what()))));
   }
 }
 

@@ -37,7 +37,7 @@ constexpr OptionKey kRunOptionKeys[] = {
     {"--relief", "world.terrain.uneven_relief_m"},
 };
 /// Options the sweep passes to every run itself; in `args` they would fight its own.
-constexpr std::string_view kSweepOwnOptions[] = {"--scenario", "--gait", "--steps",
+constexpr std::string_view kSweepOwnOptions[] = {"--scenario", "--gait",   "--steps",
                                                  "--seed",     "--config", "--out"};
 
 std::string_view key_of(std::string_view option) {

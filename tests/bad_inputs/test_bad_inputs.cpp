@@ -34,9 +34,9 @@ constexpr std::size_t kMinCases = 40;
 constexpr int kFirstSignalStatus = 128;
 /// Text that only a leaked library exception, a crash or MuJoCo's default handlers would put
 /// on stderr ("Object name =" is raw MuJoCo compiler text about the generated model).
-const std::vector<std::string> kLeaks = {
-    "[json.exception", "yaml-cpp",    "filesystem error", "terminate called", "Segmentation",
-    "Aborted",         "Press Enter", "Object name =",    "MUJOCO_LOG"};
+const std::vector<std::string> kLeaks = {"[json.exception",  "yaml-cpp",      "filesystem error",
+                                         "terminate called", "Segmentation",  "Aborted",
+                                         "Press Enter",      "Object name =", "MUJOCO_LOG"};
 /// The commands (leading words of argv) the catalogue must cover.
 const std::vector<std::vector<std::string>> kCommands = {
     {"run"},    {"train"},     {"fm", "eval"}, {"fm", "predict"}, {"gait"},
@@ -255,12 +255,12 @@ TEST(Catalogue, bad_inputs_cover_every_command) {
 /// Bad-input cases that need a live process or a redirect, which the catalogue cannot express.
 TEST(Hardening, WriteErrorOnStdoutExitsWithOne) {
   const fs::path scratch = scratch_dir("bad_inputs", true);
-  for (const std::string args : {"gait --gait wave --steps 20 --json", "run --no-adaptation "
+  for (const std::string args : {"gait --gait wave --steps 20 --json",
+                                 "run --no-adaptation "
                                  "--steps 2 --json --out out"}) {
     const auto r = run_in(scratch, args + " >/dev/full; echo $? >code.txt; true", scratch / "c");
     EXPECT_EQ(trimmed(slurp(scratch / "code.txt")), "1\n") << args << ": " << r.err;
-    EXPECT_NE(r.err.find("cannot write the output to standard output"), std::string::npos)
-        << r.err;
+    EXPECT_NE(r.err.find("cannot write the output to standard output"), std::string::npos) << r.err;
   }
 }
 
@@ -286,15 +286,16 @@ TEST(Hardening, WeightsTrainedUnderOtherControllerParamsWarn) {
   const fs::path scratch = scratch_dir("bad_inputs", true);
   fs::copy_file(cached_weights(), scratch / "W.json");
   write_bytes(scratch / "c.yaml", "agent:\n  cpg:\n    oscillator:\n      w_self: 1.6\n");
-  const auto r = run_in(
-      scratch, "run --scenario gap --weights W.json --config c.yaml --steps 2 --out out", scratch / "c");
+  const auto r =
+      run_in(scratch, "run --scenario gap --weights W.json --config c.yaml --steps 2 --out out",
+             scratch / "c");
   EXPECT_NE(r.code, kExitBadInput) << r.err;
   EXPECT_NE(r.err.find("warning: W.json was trained under other controller params: "
                        "agent.cpg.oscillator.w_self: trained 1.4, this run 1.6"),
             std::string::npos)
       << r.err;
-  const auto same = run_in(scratch, "run --scenario gap --weights W.json --steps 2 --out out2",
-                           scratch / "d");
+  const auto same =
+      run_in(scratch, "run --scenario gap --weights W.json --steps 2 --out out2", scratch / "d");
   EXPECT_EQ(same.err.find("trained under other controller params"), std::string::npos) << same.err;
 }
 
@@ -308,7 +309,10 @@ bool clean_text(const std::string& s) {
       ++i;
       continue;
     }
-    const std::size_t n = (c & 0xe0) == 0xc0 ? 2 : (c & 0xf0) == 0xe0 ? 3 : (c & 0xf8) == 0xf0 ? 4 : 0;
+    const std::size_t n = (c & 0xe0) == 0xc0   ? 2
+                          : (c & 0xf0) == 0xe0 ? 3
+                          : (c & 0xf8) == 0xf0 ? 4
+                                               : 0;
     if (n == 0 || i + n > s.size()) return false;
     for (std::size_t k = 1; k < n; ++k) {
       if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return false;

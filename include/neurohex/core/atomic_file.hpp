@@ -18,9 +18,9 @@ namespace neurohex {
 /// those or a dangling link; these are never replaced or written through.
 std::filesystem::path write_destination(const std::filesystem::path& path);
 
-/// Writes content to write_destination(path) atomically (temporary sibling, fsync, rename), then removes stale
-/// temporary siblings of dead writers. Throws InputError when the folder is not writable or
-/// the data cannot be flushed to disk (the destination is then left as it was).
+/// Writes content to write_destination(path) atomically (temporary sibling, fsync, rename), then
+/// removes stale temporary siblings of dead writers. Throws InputError when the folder is not
+/// writable or the data cannot be flushed to disk (the destination is then left as it was).
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
 
 /// Throws InputError unless a file can be created at path (checked before long runs start):
