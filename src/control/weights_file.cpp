@@ -187,6 +187,13 @@ void flatten(const YAML::Node& node, const std::string& prefix,
     }
     return;
   }
+  if (node.IsScalar()) {  // numbers in their shortest form: "1.4", not "1.3999999999999999"
+    double number = 0.0;
+    if (YAML::convert<double>::decode(node, number)) {
+      out[prefix] = fmt::format("{}", number);
+      return;
+    }
+  }
   YAML::Emitter e;
   e << YAML::Flow << node;
   out[prefix] = e.c_str();

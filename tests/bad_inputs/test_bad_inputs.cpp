@@ -255,12 +255,14 @@ TEST(Catalogue, bad_inputs_cover_every_command) {
 /// Bad-input cases that need a live process or a redirect, which the catalogue cannot express.
 TEST(Hardening, WriteErrorOnStdoutExitsWithOne) {
   const fs::path scratch = scratch_dir("bad_inputs", true);
-  for (const std::string args : {"gait --gait wave --steps 20 --json",
-                                 "run --no-adaptation "
-                                 "--steps 2 --json --out out"}) {
-    const auto r = run_in(scratch, args + " >/dev/full; echo $? >code.txt; true", scratch / "c");
-    EXPECT_EQ(trimmed(slurp(scratch / "code.txt")), "1\n") << args << ": " << r.err;
-    EXPECT_NE(r.err.find("cannot write the output to standard output"), std::string::npos) << r.err;
+  for (const std::string args :
+       {"gait --gait wave --steps 20 --json", "run --no-adaptation --steps 2 --json --out out"}) {
+    // /dev/full is only written to (every write fails with ENOSPC), never replaced
+    run_in(scratch, args + " >/dev/full 2>err.txt; echo $? >code.txt; true", scratch / "c");
+    EXPECT_EQ(slurp(scratch / "code.txt"), "1\n") << args;
+    EXPECT_NE(slurp(scratch / "err.txt").find("cannot write the output to standard output"),
+              std::string::npos)
+        << slurp(scratch / "err.txt");
   }
 }
 
