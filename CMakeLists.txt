@@ -34,11 +34,11 @@ find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
 find_package(Threads REQUIRED)
 
 # ---- layers (arrows of docs/architecture.md: nothing points back up) ------------------------
-# Each layer is a library target neurohex_<layer> defined in src/<layer>/CMakeLists.txt.
-foreach(layer core reservoir cpg sim render control experiment sweep)
-  if(EXISTS "${CMAKE_SOURCE_DIR}/src/${layer}/CMakeLists.txt")
-    add_subdirectory(src/${layer})
-  endif()
+# Each layer is a library target neurohex_<layer> defined in src/<layer>/CMakeLists.txt, and
+# neurohex::<layer> in the installed CMake package (cmake/NeurohexPackage.cmake).
+set(NEUROHEX_LAYERS core reservoir cpg sim render control experiment report sweep)
+foreach(layer ${NEUROHEX_LAYERS})
+  add_subdirectory(src/${layer})
 endforeach()
 add_subdirectory(apps/neurohex)
 
@@ -62,3 +62,7 @@ if(NEUROHEX_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+# cmake --install (binary on PATH, Python module, libraries, headers, CMake package) and
+# cpack -G DEB.
+include(cmake/NeurohexPackage.cmake)

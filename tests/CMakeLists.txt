@@ -18,7 +18,7 @@ function(neurohex_add_test name)
                        PROPERTIES TIMEOUT 900 ENVIRONMENT "TMPDIR=${NEUROHEX_TEST_TMPDIR}")
 endfunction()
 
-foreach(layer core reservoir cpg sim render control experiment sweep integration fuzz_regressions
+foreach(layer core reservoir cpg sim render control experiment report sweep install integration fuzz_regressions
         bad_inputs)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt")
     add_subdirectory(${layer})

@@ -1,4 +1,4 @@
-/// `neurohex reproduce`: every experiment of SPEC §7 into DIR/report.md (figures, CSVs, tables).
+/// `neurohex reproduce`: every experiment of the paper into DIR/report.md (figures, CSVs, tables).
 ///   neurohex reproduce [--quick] --out DIR [--weights W.json] [--threads N]
 /// Trains the forward models into DIR/weights.json when --weights is not given.
 /// Exit 0 = report written, 2 = bad input.
@@ -8,8 +8,8 @@
 
 #include "command.hpp"
 #include "neurohex/core/error.hpp"
-#include "neurohex/experiment/reproduce.hpp"
 #include "neurohex/experiment/weights_sensor_check.hpp"
+#include "neurohex/report/reproduce.hpp"
 
 namespace neurohex::cli {
 namespace {
@@ -23,15 +23,15 @@ struct ReproduceArgs {
 };
 
 void run(const ReproduceArgs& a) {
-  experiment::ReproduceOptions o;
+  report::ReproduceOptions o;
   o.out = a.out;
   o.weights = a.weights;
   o.threads = a.threads;
-  o.mode = a.smoke   ? experiment::ReproduceMode::Smoke
-           : a.quick ? experiment::ReproduceMode::Quick
-                     : experiment::ReproduceMode::Full;
+  o.mode = a.smoke   ? report::ReproduceMode::Smoke
+           : a.quick ? report::ReproduceMode::Quick
+                     : report::ReproduceMode::Full;
   experiment::warn_on_weights_sensor_mismatch(o.weights, sim::SensorParams{});
-  const auto r = experiment::reproduce(o);
+  const auto r = report::reproduce(o);
   fmt::print("wrote {}/report.md: {} figures, {} of {} claims hold, {:.0f} s\n", a.out, r.figures,
              r.claims_held, r.claims, r.wall_time_s);
   for (const auto& n : r.notes) fmt::print("  note: {}\n", n);

@@ -4,5 +4,4 @@ add_library(neurohex_core
   atomic_file.cpp
   series_io.cpp
   config.cpp)
-target_include_directories(neurohex_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(neurohex_core PUBLIC fmt::fmt yaml-cpp)

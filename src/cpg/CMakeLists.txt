@@ -10,5 +10,4 @@ add_library(neurohex_cpg
   gait.cpp
   cpg.cpp
   gait_analysis.cpp)
-target_include_directories(neurohex_cpg PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(neurohex_cpg PUBLIC neurohex_core)

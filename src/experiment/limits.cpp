@@ -8,11 +8,10 @@
 #include <chrono>
 #include <cmath>
 #include <map>
-#include <mutex>
-#include <thread>
 
 #include "neurohex/core/error.hpp"
 #include "neurohex/core/validate.hpp"
+#include "neurohex/experiment/parallel.hpp"
 #include "neurohex/experiment/runner.hpp"
 
 namespace neurohex::experiment {
@@ -204,15 +203,13 @@ LimitProbe probe_size(const RunConfig& config, double size_m, int seeds, int thr
   set_limit_size(sized, size_m);
   const std::size_t n = static_cast<std::size_t>(seeds);
   std::vector<int> ran(n, 0);
-  std::vector<bool> ok(n, false);
+  std::vector<char> ok(n, 0);  // not vector<bool>: threads write neighbouring slots
   std::vector<std::optional<double>> times(n);
-  std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
-  std::mutex error_mutex;
-  std::exception_ptr error;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < n && !failed; i = next++) {
-      try {
+  // A failed seed settles the probe: the seeds not yet started are skipped.
+  parallel_for(
+      n, std::min(threads, seeds),
+      [&](std::size_t i) {
         RunConfig c = sized;
         c.seed = static_cast<long long>(i) + 1;
         RunOptions opt;
@@ -224,25 +221,15 @@ LimitProbe probe_size(const RunConfig& config, double size_m, int seeds, int thr
         ok[i] = r.status == "ok" && r.success.value_or(false);
         times[i] = r.success_time_s;
         if (!ok[i]) failed = true;
-      } catch (...) {
-        const std::lock_guard lock(error_mutex);
-        if (!error) error = std::current_exception();
-        failed = true;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  const int used = std::min(threads, seeds);
-  for (int t = 0; t < used; ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+      },
+      &failed);
   LimitProbe p;
   p.size_m = size_m;
   p.passed = !failed;
   for (std::size_t i = 0; i < n; ++i) {
     if (!ran[i]) continue;
     p.seeds.push_back(static_cast<long long>(i) + 1);
-    p.successes.push_back(ok[i]);
+    p.successes.push_back(ok[i] != 0);
     p.times_s.push_back(times[i]);
   }
   return p;

@@ -67,19 +67,12 @@ void set_readouts(control::Controller& c, const Snapshot& s) {
   }
 }
 
-void log_weights(std::string& csv, const control::Controller& c, long step, cpg::Gait gait) {
+void log_weights(WeightLog& log, const control::Controller& c, long step, cpg::Gait gait) {
   const auto& w = c.models()[leg_index(Leg::R1)].network().readout().weights();
   for (Eigen::Index j = 0; j < w.rows(); ++j) {
-    csv += fmt::format("{},{},{}", step, cpg::gait_name(gait), j);
-    for (Eigen::Index k = 0; k < w.cols(); ++k) csv += fmt::format(",{:.6g}", w(j, k));
-    csv += '\n';
+    WeightSample& s = log.samples.emplace_back(WeightSample{step, gait, static_cast<int>(j), {}});
+    for (Eigen::Index k = 0; k < w.cols(); ++k) s.w.push_back(w(j, k));
   }
-}
-
-std::string weights_header(const control::Controller& c) {
-  std::string h = "step,gait,output";
-  for (int k = 0; k < c.models()[0].network().size(); ++k) h += fmt::format(",w{}", k);
-  return h + "\n";
 }
 
 std::array<double, kLegCount> evaluate(Walk& walk, const TrainConfig& config, cpg::Gait gait) {
@@ -170,7 +163,7 @@ TrainResult train_forward_models(const TrainConfig& config, bool progress) {
   Walk walk{world, std::make_unique<control::Controller>(cp, control::kTrainedGaits[0], seed),
             world.reset(seed)};
   TrainResult result;
-  result.weights_csv = weights_header(*walk.controller);
+  result.weight_log.size = walk.controller->models()[0].network().size();
   const long total = static_cast<long>(control::kTrainedGaits.size()) *
                      (config.steps_per_gait + 2 * config.transition_steps + config.eval_steps);
   ProgressBar bar("train", total, progress);
@@ -189,7 +182,7 @@ TrainResult train_forward_models(const TrainConfig& config, bool progress) {
     walk.steps(config.steps_per_gait, [&] {
       bar.update(walk.step);
       if (walk.step % config.weight_log_every == 0)
-        log_weights(result.weights_csv, *walk.controller, walk.step, gait);
+        log_weights(result.weight_log, *walk.controller, walk.step, gait);
     });
     snapshots.push_back(readouts(*walk.controller));
   }
@@ -245,7 +238,7 @@ void write_training_outputs(const std::filesystem::path& path, const TrainConfig
   // them, and a training killed before the end leaves no weights file a run would accept.
   remove_old_weights(path);
   write_file_atomically(path.string() + ".log.json", result.log.dump(2) + "\n");
-  write_file_atomically(path.string() + ".weights.csv", result.weights_csv);
+  write_file_atomically(path.string() + ".weights.csv", weight_log_csv(result.weight_log));
   control::save_weights(path, ptrs, meta.dump());
 }
 

@@ -7,7 +7,6 @@ add_library(neurohex_reservoir
   esn.cpp
   evaluate.cpp
   model_file.cpp)
-target_include_directories(neurohex_reservoir PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(neurohex_reservoir
   PUBLIC neurohex_core Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json)

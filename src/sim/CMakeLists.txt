@@ -8,5 +8,4 @@ add_library(neurohex_sim
   world.cpp
   faults.cpp
   success.cpp)
-target_include_directories(neurohex_sim PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(neurohex_sim PUBLIC neurohex_core mujoco::mujoco)

@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "neurohex/control/controller.hpp"
+#include "neurohex/experiment/weight_log.hpp"
 #include "neurohex/sim/world.hpp"
 
 namespace neurohex::experiment {
@@ -55,8 +56,8 @@ struct TrainResult {
   std::vector<std::array<double, kLegCount>> nrmse;
   /// Paper protocol only: the same with the final (un-recalled) summed readout.
   std::vector<std::array<double, kLegCount>> nrmse_unrecalled;
-  std::string weights_csv;  ///< step, gait, output, w0 … w(N−1) of R1 (Fig. 4)
-  nlohmann::json log;       ///< the training log (config, NRMSE, timing)
+  WeightLog weight_log;  ///< R1's readout during learning (Fig. 4; `<path>.weights.csv`)
+  nlohmann::json log;    ///< the training log (config, NRMSE, timing)
   double wall_time_s = 0.0;
 };
 

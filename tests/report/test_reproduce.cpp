@@ -1,5 +1,5 @@
 // `neurohex reproduce`: the report's structure on the hidden --smoke settings (figures with
-// their CSVs, the claims table), its helpers, and bad input (exit 2).
+// their CSVs, the claims table), the data folder it reads, and bad input (exit 2).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -15,13 +15,10 @@
 
 #include "../support/cli_test.hpp"
 #include "neurohex/core/error.hpp"
-#include "neurohex/experiment/reproduce.hpp"
-#include "neurohex/experiment/reproduce_util.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-namespace repro = neurohex::experiment::repro;
 
 using neurohex::test::slurp;
 
@@ -31,32 +28,6 @@ fs::path scratch() {
 
 int cli(const std::string& args, const fs::path& dir) {
   return neurohex::test::run_neurohex(args, dir).code;
-}
-
-TEST(ReproduceUtil, CsvColumnsPicksNamedColumnsAndNamesMissingOnes) {
-  const std::string csv = "a,b,c\n1,2,3\n4,5,6\n";
-  const auto m = repro::csv_columns(csv, {"c", "a"});
-  ASSERT_EQ(m.at("c").size(), 2u);
-  EXPECT_DOUBLE_EQ(m.at("c")[1], 6.0);
-  EXPECT_DOUBLE_EQ(m.at("a")[0], 1.0);
-  EXPECT_THROW(repro::csv_columns(csv, {"zz"}), neurohex::NumericalError);
-}
-
-TEST(ReproduceUtil, ParallelForVisitsEveryIndexOnceAndRethrows) {
-  std::vector<std::atomic<int>> seen(37);
-  repro::parallel_for(seen.size(), 2, [&](std::size_t i) { ++seen[i]; });
-  for (const auto& s : seen) EXPECT_EQ(s.load(), 1);
-  EXPECT_THROW(repro::parallel_for(5, 2,
-                                   [](std::size_t i) {
-                                     if (i == 3) throw neurohex::InputError("x");
-                                   }),
-               neurohex::InputError);
-}
-
-TEST(ReproduceUtil, MedianIgnoresNaN) {
-  EXPECT_DOUBLE_EQ(repro::median({3.0, 1.0, NAN, 2.0}), 2.0);
-  EXPECT_DOUBLE_EQ(repro::median({4.0, 1.0}), 2.5);
-  EXPECT_TRUE(std::isnan(repro::median({})));
 }
 
 TEST(CliReproduce, SmokeReportHasFiguresWithCsvsAndTheClaimsTable) {
@@ -85,6 +56,23 @@ TEST(CliReproduce, SmokeReportHasFiguresWithCsvsAndTheClaimsTable) {
             5);
   EXPECT_NE(report.find("## Ablations"), std::string::npos);
   EXPECT_NE(report.find("## Gait × scenario"), std::string::npos);
+}
+
+// NEUROHEX_DATA_DIR (the env var) decides where the real recordings are read from.
+TEST(CliReproduce, ReadsTheRealDataFromNeurohexDataDir) {
+  const fs::path dir = scratch();
+  const fs::path data = dir / "no-data";
+  fs::create_directories(data);
+  const auto r =
+      neurohex::test::run_neurohex("reproduce --smoke --out " + (dir / "report").string(), dir,
+                                   "NEUROHEX_DATA_DIR=" + data.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string report = slurp(dir / "report" / "report.md");
+  EXPECT_NE(report.find("Fig. 3 on the real data skipped: " +
+                        (data / "amos2-tetrapod-ctr-footcontact").string() + " not found"),
+            std::string::npos)
+      << report;
+  EXPECT_FALSE(fs::exists(dir / "report" / "fig3_real.csv"));
 }
 
 TEST(CliReproduce, BadInputExitsWithTwo) {

@@ -1,0 +1,211 @@
+// The paper's claims judged from synthetic results: each claim's yes/no edge, no simulation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "neurohex/report/claims.hpp"
+
+namespace {
+
+using namespace neurohex;
+using report::AblationKind;
+using report::Verdict;
+using sim::TerrainKind;
+
+const report::ReproduceSettings kSettings =
+    report::ReproduceSettings::for_mode(report::ReproduceMode::Quick);
+
+/// The verdict of the one claim whose text starts with `prefix`.
+Verdict verdict_of(const report::Results& r, const std::string& prefix) {
+  const auto claims = report::evaluate_claims(r, kSettings);
+  const report::Claim* found = nullptr;
+  for (const auto& c : claims)
+    if (c.claim.rfind(prefix, 0) == 0) {
+      EXPECT_EQ(found, nullptr) << "two claims start with " << prefix;
+      found = &c;
+    }
+  if (!found) return static_cast<Verdict>(-1);
+  return found->holds;
+}
+
+bool has_claim(const report::Results& r, const std::string& prefix) {
+  return verdict_of(r, prefix) != static_cast<Verdict>(-1);
+}
+
+report::RunRow run(TerrainKind s, AblationKind a, bool success, cpg::Gait g = cpg::Gait::Wave) {
+  report::RunRow row;
+  row.scenario = s;
+  row.ablation = a;
+  row.gait = g;
+  row.status = "ok";
+  row.success = success;
+  if (success) row.time_s = 10.0;
+  return row;
+}
+
+report::LimitRow limit(TerrainKind s, AblationKind a, std::optional<double> m) {
+  report::LimitRow row{s, a, {}, s == TerrainKind::Gap ? 0.34 : 0.175};
+  row.search.limit_m = m;
+  return row;
+}
+
+TEST(Claims, ScenarioHoldsOnlyWhenEverySeedSucceeds) {
+  report::Results r;
+  EXPECT_EQ(verdict_of(r, "crosses the 0.15 m gap"), Verdict::NotApplicable);
+  r.table = {run(TerrainKind::Gap, AblationKind::Full, true),
+             run(TerrainKind::Gap, AblationKind::Full, true),
+             run(TerrainKind::Gap, AblationKind::PureCpg, false)};
+  EXPECT_EQ(verdict_of(r, "crosses the 0.15 m gap"), Verdict::Yes);
+  r.table[1].success = false;
+  EXPECT_EQ(verdict_of(r, "crosses the 0.15 m gap"), Verdict::No);
+  r.table = {run(TerrainKind::Stairs, AblationKind::Full, true)};
+  EXPECT_EQ(verdict_of(r, "climbs the stairs"), Verdict::Yes);
+  EXPECT_EQ(verdict_of(r, "walks from uneven"), Verdict::NotApplicable);
+}
+
+TEST(Claims, LimitHoldsFromThePapersSizeOn) {
+  report::Results r;
+  EXPECT_EQ(verdict_of(r, "widest gap"), Verdict::NotApplicable);
+  r.limits = {limit(TerrainKind::Gap, AblationKind::Full, 0.15),
+              limit(TerrainKind::Obstacle, AblationKind::Full, 0.149)};
+  EXPECT_EQ(verdict_of(r, "widest gap"), Verdict::Yes);
+  EXPECT_EQ(verdict_of(r, "highest obstacle"), Verdict::No);
+  r.limits[0].search.limit_m.reset();  // even the easiest gap failed
+  EXPECT_EQ(verdict_of(r, "widest gap"), Verdict::No);
+}
+
+TEST(Claims, ForwardModelsHoldUpToTheNrmseGoal) {
+  report::Results r;
+  EXPECT_EQ(verdict_of(r, "forward models predict"), Verdict::NotApplicable);
+  std::array<double, kLegCount> legs{};
+  legs.fill(0.1);
+  legs[3] = 0.25;
+  r.train.nrmse = {legs, legs, legs};
+  EXPECT_EQ(verdict_of(r, "forward models predict"), Verdict::Yes);
+  r.train.nrmse[2][0] = 0.2501;
+  EXPECT_EQ(verdict_of(r, "forward models predict"), Verdict::No);
+  r.train.nrmse[2][0] = NAN;  // a blown-up leg
+  EXPECT_EQ(verdict_of(r, "forward models predict"), Verdict::No);
+}
+
+/// 20 samples of wave's own output row: 0 at the start, `at_tail` at the 19th, 1 at the end.
+experiment::WeightLog weight_log(double at_tail) {
+  experiment::WeightLog log;
+  log.size = 1;
+  for (int i = 0; i < 20; ++i) {
+    const double w = i == 19 ? 1.0 : i == 18 ? at_tail : 0.0;
+    log.samples.push_back({i * 10L, cpg::Gait::Wave, 0, {w}});
+    log.samples.push_back({i * 10L, cpg::Gait::Wave, 1, {5.0 * i}});  // another row: ignored
+  }
+  return log;
+}
+
+TEST(Claims, WeightsConvergeWhenTheLastTenthMovesLittle) {
+  report::Results r;
+  EXPECT_EQ(verdict_of(r, "readout weights converge"), Verdict::NotApplicable);
+  r.train.weight_log = weight_log(0.9);  // the last 10 % moves 10 % of the total
+  EXPECT_NEAR(report::weights_moved_share(*r.train.weight_log, 0.1), 0.1, 1e-12);
+  EXPECT_EQ(verdict_of(r, "readout weights converge"), Verdict::Yes);
+  r.train.weight_log = weight_log(0.89);
+  EXPECT_EQ(verdict_of(r, "readout weights converge"), Verdict::No);
+  r.train.weight_log->samples.resize(18);  // 9 samples per row: too few to judge
+  EXPECT_TRUE(std::isnan(report::weights_moved_share(*r.train.weight_log, 0.1)));
+  EXPECT_EQ(verdict_of(r, "readout weights converge"), Verdict::NotApplicable);
+}
+
+/// One trial per point: `sr(v, ip)` for each quick radius, `size(n)` for each quick size.
+template <class Sr, class Size>
+std::vector<report::Fig3Point> fig3(Sr sr, Size size) {
+  std::vector<report::Fig3Point> p;
+  for (const bool ip : {false, true}) {
+    for (const double v : kSettings.fig3_radii)
+      p.push_back({report::Fig3Sweep::SpectralRadius, v, ip, 0, sr(v, ip), 0.0});
+    for (const int n : kSettings.fig3_sizes)
+      p.push_back({report::Fig3Sweep::Size, static_cast<double>(n), ip, 0, size(n), 0.0});
+  }
+  return p;
+}
+
+TEST(Claims, Fig3EdgesOfRadiusFlatnessAndSize) {
+  report::Results r;
+  EXPECT_FALSE(has_claim(r, "Fig. 3a: a small"));
+  // SR 0.1 worse than 0.95; with IP the medians over SR ≥ 0.95 spread by 0.049 (flat ≤ 0.05);
+  // N = 30 is 0.019 worse than N = 100 (tolerance 0.02).
+  r.fig3_real = fig3(
+      [](double v, bool ip) { return v < 0.5 ? 0.5
+                                     : ip    ? 0.2 + (v - 0.95) * 0.049 / 0.55
+                                             : 0.3; },
+      [](int n) { return n == 30 ? 0.319 : 0.3; });
+  EXPECT_EQ(verdict_of(r, "Fig. 3a: a small spectral radius is worse (real"), Verdict::Yes);
+  EXPECT_EQ(verdict_of(r, "Fig. 3a: flat for SR ≥ 0.95 with IP (real"), Verdict::Yes);
+  EXPECT_EQ(verdict_of(r, "Fig. 3b: N = 30 as good as N = 100 (real"), Verdict::Yes);
+  EXPECT_FALSE(has_claim(r, "Fig. 3a: a small spectral radius is worse (simulated"));
+  // Just past each edge: SR 0.1 equal to 0.95, a spread of 0.051, N = 30 worse by 0.0201.
+  r.fig3_sim = fig3(
+      [](double v, bool ip) { return v < 0.5 ? 0.3
+                                     : ip    ? 0.3 + (v - 0.95) * 0.051 / 0.55
+                                             : 0.3; },
+      [](int n) { return n == 30 ? 0.3201 : 0.3; });
+  EXPECT_EQ(verdict_of(r, "Fig. 3a: a small spectral radius is worse (simulated"), Verdict::No);
+  EXPECT_EQ(verdict_of(r, "Fig. 3a: flat for SR ≥ 0.95 with IP (simulated"), Verdict::No);
+  EXPECT_EQ(verdict_of(r, "Fig. 3b: N = 30 as good as N = 100 (simulated"), Verdict::No);
+}
+
+TEST(Claims, BestGaitHasMostSuccessesThenTheShortestTime) {
+  report::Results r;
+  EXPECT_EQ(verdict_of(r, "best gait for gap"), Verdict::No);  // no gait succeeded
+  r.matrix = {run(TerrainKind::Gap, AblationKind::Full, true, cpg::Gait::Caterpillar),
+              run(TerrainKind::Gap, AblationKind::Full, true, cpg::Gait::Wave)};
+  r.matrix[1].time_s = 9.0;  // a tie on successes: wave is faster
+  EXPECT_EQ(verdict_of(r, "best gait for gap"), Verdict::No);
+  r.matrix[1].time_s = 10.0;  // a full tie: the first gait (wave) stays
+  EXPECT_EQ(verdict_of(r, "best gait for gap"), Verdict::No);
+  r.matrix[0].time_s = 9.99;
+  EXPECT_EQ(verdict_of(r, "best gait for gap"), Verdict::Yes);
+  r.matrix.push_back(run(TerrainKind::Gap, AblationKind::Full, true, cpg::Gait::Wave));
+  EXPECT_EQ(verdict_of(r, "best gait for gap"), Verdict::No);  // wave: 2 successes
+}
+
+TEST(Claims, AblationMarginsAtTheirEdges) {
+  report::Results r;
+  EXPECT_FALSE(has_claim(r, "adaptation beats the pure CPG"));
+  r.limits = {limit(TerrainKind::Obstacle, AblationKind::Full, 0.20),
+              limit(TerrainKind::Obstacle, AblationKind::PureCpg, 0.15),
+              limit(TerrainKind::Gap, AblationKind::Full, 0.15),
+              limit(TerrainKind::Gap, AblationKind::PureCpg, 0.15)};
+  EXPECT_EQ(verdict_of(r, "adaptation beats the pure CPG"), Verdict::Yes);
+  EXPECT_EQ(verdict_of(r, "adaptation is never behind"), Verdict::Yes);
+  r.limits[1].search.limit_m = 0.151;
+  r.limits[3].search.limit_m = 0.151;
+  EXPECT_EQ(verdict_of(r, "adaptation beats the pure CPG"), Verdict::No);
+  EXPECT_EQ(verdict_of(r, "adaptation is never behind"), Verdict::No);
+  r.limits[3].search.limit_m.reset();  // not found: no margin to judge
+  EXPECT_FALSE(has_claim(r, "adaptation is never behind"));
+}
+
+TEST(Claims, ReservoirNeedsMoreSuccessesThanTheTemplate) {
+  report::Results r;
+  EXPECT_EQ(verdict_of(r, "the reservoir earns"), Verdict::NotApplicable);
+  r.table = {run(TerrainKind::Gap, AblationKind::Full, true),
+             run(TerrainKind::Gap, AblationKind::Template, true),
+             run(TerrainKind::Obstacle, AblationKind::Full, false),
+             run(TerrainKind::Obstacle, AblationKind::Template, false)};
+  EXPECT_EQ(verdict_of(r, "the reservoir earns"), Verdict::No);  // a tie is not "more"
+  r.table[2].success = true;
+  EXPECT_EQ(verdict_of(r, "the reservoir earns"), Verdict::Yes);
+}
+
+TEST(Claims, EveryClaimTextIsUnique) {
+  report::Results r;
+  r.limits = {limit(TerrainKind::Obstacle, AblationKind::Full, 0.20),
+              limit(TerrainKind::Obstacle, AblationKind::PureCpg, 0.15),
+              limit(TerrainKind::Gap, AblationKind::Full, 0.15),
+              limit(TerrainKind::Gap, AblationKind::PureCpg, 0.15)};
+  const auto claims = report::evaluate_claims(r, kSettings);
+  EXPECT_EQ(claims.size(), 15u);
+  for (std::size_t i = 0; i < claims.size(); ++i)
+    for (std::size_t j = i + 1; j < claims.size(); ++j) EXPECT_NE(claims[i].claim, claims[j].claim);
+}
+
+}  // namespace
