@@ -1,7 +1,7 @@
 // The AMOS-II controller (neurohex::control) stepped on hand-made sensor frames, as on a robot
 // of your own: each step, give it what the sensors read and send the 19 joint targets it returns
-// to your motors. Here an ideal servo (every joint reaches its target) and a foot contact read
-// from the CTr joint (foot down while the leg is lowered) stand in for the robot.
+// to your motors. Here an ideal servo (every joint reaches its target) and a foot contact made
+// from each leg's CTr angle (down while it is below 0 rad) stand in for the robot.
 #include <cmath>
 #include <cstdio>
 

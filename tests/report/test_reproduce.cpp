@@ -30,11 +30,27 @@ int cli(const std::string& args, const fs::path& dir) {
   return neurohex::test::run_neurohex(args, dir).code;
 }
 
+// The real recordings are read from $NEUROHEX_DATA_DIR (here a folder of this test that links
+// the real data set when the machine has it).
 TEST(CliReproduce, SmokeReportHasFiguresWithCsvsAndTheClaimsTable) {
   const fs::path dir = scratch();
   const fs::path out = dir / "report";
-  ASSERT_EQ(cli("reproduce --smoke --out " + out.string(), dir), 0) << slurp(dir / "stderr.txt");
+  const fs::path data = dir / "data";
+  const fs::path real = fs::path(NEUROHEX_DEFAULT_DATA_DIR) / "amos2-tetrapod-ctr-footcontact";
+  fs::create_directories(data);
+  const bool have_real = fs::exists(real / "InputData_4000.txt");
+  if (have_real) fs::create_directory_symlink(real, data / "amos2-tetrapod-ctr-footcontact");
+  const auto r = neurohex::test::run_neurohex("reproduce --smoke --out " + out.string(), dir,
+                                              "NEUROHEX_DATA_DIR=" + data.string());
+  ASSERT_EQ(r.code, 0) << r.err;
   const std::string report = slurp(out / "report.md");
+  const std::string from_env = (data / "amos2-tetrapod-ctr-footcontact").string();
+  if (have_real) {
+    EXPECT_NE(r.err.find("Fig. 3 on the real data " + from_env), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::exists(out / "fig3_real.csv"));
+  } else {
+    EXPECT_NE(report.find("Fig. 3 on the real data skipped: " + from_env), std::string::npos);
+  }
   EXPECT_NE(report.find("| claim | paper | measured | holds |"), std::string::npos);
   const std::regex image(R"(!\[[^\]]*\]\(([^)]+\.png)\))");
   std::set<std::string> pngs;
@@ -56,23 +72,6 @@ TEST(CliReproduce, SmokeReportHasFiguresWithCsvsAndTheClaimsTable) {
             5);
   EXPECT_NE(report.find("## Ablations"), std::string::npos);
   EXPECT_NE(report.find("## Gait × scenario"), std::string::npos);
-}
-
-// NEUROHEX_DATA_DIR (the env var) decides where the real recordings are read from.
-TEST(CliReproduce, ReadsTheRealDataFromNeurohexDataDir) {
-  const fs::path dir = scratch();
-  const fs::path data = dir / "no-data";
-  fs::create_directories(data);
-  const auto r =
-      neurohex::test::run_neurohex("reproduce --smoke --out " + (dir / "report").string(), dir,
-                                   "NEUROHEX_DATA_DIR=" + data.string());
-  ASSERT_EQ(r.code, 0) << r.err;
-  const std::string report = slurp(dir / "report" / "report.md");
-  EXPECT_NE(report.find("Fig. 3 on the real data skipped: " +
-                        (data / "amos2-tetrapod-ctr-footcontact").string() + " not found"),
-            std::string::npos)
-      << report;
-  EXPECT_FALSE(fs::exists(dir / "report" / "fig3_real.csv"));
 }
 
 TEST(CliReproduce, BadInputExitsWithTwo) {
