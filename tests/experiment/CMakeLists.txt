@@ -18,3 +18,10 @@ add_executable(test_terrain_soak test_terrain_soak.cpp)
 target_link_libraries(test_terrain_soak PRIVATE neurohex_experiment GTest::gtest GTest::gtest_main)
 gtest_discover_tests(test_terrain_soak DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS soak
                      ENVIRONMENT "TMPDIR=${NEUROHEX_TEST_TMPDIR}")
+# Golden summaries: a fixed set of short runs, a train, an fm eval and a coarse limits search
+# must give the results stored in tests/golden/ (scripts/golden; `--update` regenerates them).
+add_test(NAME test_golden
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/golden --cli $<TARGET_FILE:neurohex>
+                 --data ${NEUROHEX_DATA_DIR})
+set_tests_properties(test_golden PROPERTIES LABELS golden TIMEOUT 600
+                     ENVIRONMENT "TMPDIR=${NEUROHEX_TEST_TMPDIR}")
