@@ -47,9 +47,8 @@ py::dict telemetry(const control::Controller& c) {
 }
 
 void save_controller_weights(const PyController& c, const std::string& path) {
-  std::array<const reservoir::Esn*, kLegCount> legs{};
-  for (std::size_t i = 0; i < legs.size(); ++i) legs[i] = &c.controller().models()[i].network();
-  control::save_weights(path, legs, R"({"written_by": "neurohex python"})");
+  control::save_weights(path, c.controller().network_ptrs(),
+                        R"({"written_by": "neurohex python"})");
 }
 
 }  // namespace
@@ -60,28 +59,17 @@ PyController::PyController(const std::string& gait, std::uint64_t seed,
   const auto p = load_controller_params(params, adaptation);
   const auto g = cpg::parse_gait(gait);
   if (weights) {
-    controller_.emplace(p, g,
-                        control::forward_models(p.forward_model, control::load_weights(*weights)));
+    controller_ = std::make_shared<control::Controller>(
+        p, g, control::forward_models(p.forward_model, control::load_weights(*weights)));
   } else {
-    controller_.emplace(p, g, seed);
+    controller_ = std::make_shared<control::Controller>(p, g, seed);
   }
   if (learning) controller_->set_learning(*learning);
 }
 
 PyController::PyController(const control::ControllerParams& params, cpg::Gait gait,
-                           std::uint64_t seed) {
-  controller_.emplace(params, gait, seed);
-}
-
-void PyController::reset() {
-  const bool was_learning = learning();
-  auto models = controller_->models();
-  for (auto& m : models) m.reset_state();
-  const auto params = controller_->params();
-  const auto gait = controller_->gait();
-  controller_.emplace(params, gait, std::move(models));
-  controller_->set_learning(was_learning);
-}
+                           std::uint64_t seed)
+    : controller_(std::make_shared<control::Controller>(params, gait, seed)) {}
 
 void bind_controller(py::module_& m) {
   py::class_<PyController, std::shared_ptr<PyController>>(
@@ -109,7 +97,9 @@ Controller(gait="tetrapod", seed=1, weights=None, params=None, adaptation=None, 
           "One control step from an observation (shape (30,), neurohex.OBSERVATION_NAMES) or a "
           "dict of SensorFrame fields; returns the 19 joint targets (radians).")
       .def("reset", &PyController::reset,
-           "New episode: CPG, filters, integrators restart; learned weights are kept.")
+           "New episode: CPG, filters, integrators, backbone control and fault monitor restart, "
+           "the reservoirs return to the state the controller started from; learned weights "
+           "and the learning switch are kept.")
       .def(
           "set_gait", [](PyController& c, const std::string& g) { c.set_gait(cpg::parse_gait(g)); },
           py::arg("gait"))

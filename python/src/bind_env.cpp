@@ -18,23 +18,28 @@
 namespace neurohex::python {
 namespace {
 
-std::shared_ptr<PyController> make_controller(const py::handle& controller, cpg::Gait gait,
-                                              std::uint64_t seed) {
-  if (controller.is_none()) return nullptr;
-  if (py::isinstance<PyController>(controller))
-    return controller.cast<std::shared_ptr<PyController>>();
+/// Sets the Env's built-in controller: none, the CLI's pure CPG ("cpg"), a fresh learning
+/// adaptive controller ("adaptive") or the user's neurohex.Controller.
+void set_controller(const py::handle& controller, std::uint64_t seed, EnvConfig& c) {
+  if (controller.is_none()) return;
+  if (py::isinstance<PyController>(controller)) {
+    c.controller = controller.cast<std::shared_ptr<PyController>>();
+    return;
+  }
   if (py::isinstance<py::str>(controller)) {
     const auto name = controller.cast<std::string>();
-    control::ControllerParams params;
     if (name == "cpg") {
-      params.ablation.adaptation = false;
-    } else if (name != "adaptive") {
-      throw InputError(fmt::format(
-          "Env: controller = \"{}\" is unknown (valid: None, \"cpg\", \"adaptive\", or a "
-          "neurohex.Controller)",
-          name));
+      c.pure_cpg = true;
+      return;
     }
-    return std::make_shared<PyController>(params, gait, seed);
+    if (name == "adaptive") {
+      c.controller = std::make_shared<PyController>(control::ControllerParams{}, c.gait, seed);
+      return;
+    }
+    throw InputError(
+        fmt::format("Env: controller = \"{}\" is unknown (valid: None, \"cpg\", \"adaptive\", or a "
+                    "neurohex.Controller)",
+                    name));
   }
   throw InputError("Env: controller must be None, \"cpg\", \"adaptive\" or a neurohex.Controller");
 }
@@ -57,7 +62,7 @@ EnvConfig make_config(const std::string& scenario, const std::optional<std::stri
   c.render_width = width;
   c.render_height = height;
   load_from_dict(camera, "Env.camera", c.camera);
-  c.controller = make_controller(controller, c.gait, seed);
+  set_controller(controller, seed, c);
   return c;
 }
 

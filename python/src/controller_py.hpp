@@ -4,11 +4,14 @@
 ///
 /// Built fresh (six untrained reservoirs from a seed, learning on) or from a weights file
 /// (control::load_weights + control::forward_models, learning off). reset() starts a new
-/// episode: the CPG, the filters, the error integrators and the backbone control restart at
-/// t = 0, while every forward-model weight learned so far is kept.
+/// episode (control::Controller::reset): the CPG, the filters, the error integrators, the
+/// backbone control and the fault monitor restart at t = 0, the reservoirs go back to the state
+/// the controller started from (the one stored in the weights file), and every forward-model
+/// weight learned so far is kept.
 #include <pybind11/pybind11.h>
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -27,18 +30,20 @@ class PyController {
 
   MotorCommand step(const SensorFrame& frame) { return controller_->step(frame); }
   /// New episode, same learned weights (see the file comment).
-  void reset();
+  void reset() { controller_->reset(); }
 
   void set_gait(cpg::Gait gait) { controller_->set_gait(gait); }
   cpg::Gait gait() const { return controller_->gait(); }
-  bool learning() const { return controller_->models()[0].learning(); }
+  bool learning() const { return controller_->learning(); }
   void set_learning(bool on) { controller_->set_learning(on); }
 
   const control::Controller& controller() const { return *controller_; }
   control::Controller& controller() { return *controller_; }
+  /// The controller, shared with the Env that drives it.
+  const std::shared_ptr<control::Controller>& shared() const { return controller_; }
 
  private:
-  std::optional<control::Controller> controller_;
+  std::shared_ptr<control::Controller> controller_;
 };
 
 }  // namespace neurohex::python

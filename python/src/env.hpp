@@ -1,7 +1,8 @@
 #pragma once
 /// @file env.hpp
-/// A Gymnasium-style episode loop over sim::World, in C++ (bind_env.cpp makes it neurohex.Env).
-/// It is built on the simulation directly, not on the experiment runner.
+/// A Gymnasium-style episode loop, in C++ (bind_env.cpp makes it neurohex.Env). It is an
+/// experiment::Episode, the loop the CLI's runs and the training walk through, so its steps,
+/// metrics and success judging are theirs.
 ///
 ///  - reset(seed) draws the terrain and the start from the seed (World::reset) and restarts the
 ///    built-in controller, if any;
@@ -21,8 +22,9 @@
 
 #include "controller_py.hpp"
 #include "neurohex/cpg/gait.hpp"
+#include "neurohex/experiment/agent.hpp"
+#include "neurohex/experiment/episode.hpp"
 #include "neurohex/render/renderer.hpp"
-#include "neurohex/sim/success.hpp"
 #include "neurohex/sim/world.hpp"
 
 namespace neurohex::python {
@@ -58,8 +60,11 @@ struct EnvConfig {
   sim::WorldParams world;
   cpg::Gait gait = cpg::Gait::Tripod;
   std::uint64_t seed = 0;
-  /// The controller that acts when step() gets no action; null = Python always acts.
+  /// The controller that acts when step() gets no action; null = Python always acts (or the
+  /// pure CPG acts, see pure_cpg).
   std::shared_ptr<PyController> controller;
+  /// The pure CPG of the CLI (experiment::CpgAgent: no forward models) acts; no controller.
+  bool pure_cpg = false;
   int render_width = 320;
   int render_height = 240;
   render::CameraParams camera;
@@ -79,33 +84,28 @@ class Env {
   const render::RgbImage& render();
 
   const EpisodeMetrics& metrics() const { return metrics_; }
-  const SensorFrame& frame() const { return frame_; }
+  const SensorFrame& frame() const { return episode_.frame(); }
   const MotorCommand& last_action() const { return last_action_; }
-  const sim::World& world() const { return world_; }
-  sim::World& world() { return world_; }
+  const sim::World& world() const { return episode_.world(); }
+  sim::World& world() { return episode_.world(); }
   const EnvConfig& config() const { return config_; }
   std::uint64_t episode_seed() const { return episode_seed_; }
   bool done() const { return done_; }
   /// Wall time spent inside World::step since construction (s): what the overhead
   /// measurement subtracts from the time of a whole Env.step (docs/python.md).
-  double world_step_seconds() const { return world_step_s_; }
+  double world_step_seconds() const { return episode_.world_step_seconds(); }
 
  private:
-  void observe(const sim::BodyPose& pose);
+  void observe();
 
   EnvConfig config_;
-  sim::World world_;
-  sim::SuccessJudge judge_;
+  std::unique_ptr<experiment::Agent> agent_;  ///< the built-in controller, if any
+  experiment::Episode episode_;
   std::optional<render::Renderer> renderer_;
   bool renderer_stale_ = false;
   render::RgbImage image_;
-  SensorFrame frame_;
   MotorCommand last_action_;
   EpisodeMetrics metrics_;
-  sim::BodyPose start_pose_;
-  double last_x_m_ = 0.0;
-  double gravity_ = 0.0;
-  double world_step_s_ = 0.0;
   std::uint64_t episode_seed_ = 0;
   bool started_ = false;
   bool done_ = false;

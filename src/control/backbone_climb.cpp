@@ -7,7 +7,7 @@
 
 namespace neurohex::control {
 
-void ClimbBackboneParams::validate(const std::string& where) const {
+void ClimbBackboneParams::validate(std::string_view where) const {
   require_in(where, "range_retention", range_retention, 0.0, 1.0, Bounds::OpenHigh);
   require_in(where, "range_gain_1", range_gain_1, 0.0, 100.0);
   require_in(where, "range_gain_2", range_gain_2, 0.0, 100.0);
@@ -45,7 +45,7 @@ double step_fn(const ClimbBackboneParams& p, double x) {
 }
 }  // namespace
 
-ClimbBackboneOutput step_climb_backbone(const ClimbBackboneParams& params,
+ClimbBackboneOutput climb_backbone_step(const ClimbBackboneParams& params,
                                         ClimbBackboneState& state,
                                         const ClimbBackboneInput& input) {
   const double i0 = preprocess_range(params, state, 0.5 * (input.range[0] + input.range[1]));

@@ -6,7 +6,7 @@
 
 namespace neurohex::control {
 
-void GapBackboneParams::validate(const std::string& where) const {
+void GapBackboneParams::validate(std::string_view where) const {
   require_positive(where, "drive_cap", drive_cap);
   require_in(where, "trigger", trigger, 0.0, 1e6);
   require_positive(where, "up_divisor", up_divisor);
@@ -34,7 +34,7 @@ double capped_drive(const GapBackboneParams& p, const ErrorIntegratorState& leg)
 }
 }  // namespace
 
-GapBackboneOutput step_gap_backbone(const GapBackboneParams& params, GapBackboneState& state,
+GapBackboneOutput gap_backbone_step(const GapBackboneParams& params, GapBackboneState& state,
                                     const std::array<ErrorIntegratorState, kLegCount>& legs) {
   GapBackboneOutput out;
   const double front = 0.5 * (capped_drive(params, legs[leg_index(Leg::R1)]) +

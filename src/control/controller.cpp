@@ -3,10 +3,11 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <numbers>
+#include <string>
 #include <utility>
 
 #include "neurohex/core/error.hpp"
+#include "neurohex/core/units.hpp"
 
 namespace neurohex::control {
 
@@ -29,7 +30,7 @@ double deg_per_unit(const std::array<double, 2>& range_deg, const std::array<dou
 }
 
 double rad_to_bj_units(const cpg::JointMapParams& p, double rad) {
-  return rad * 180.0 / std::numbers::pi / p.bj_range_deg;
+  return rad_to_deg(rad) / p.bj_range_deg;
 }
 }  // namespace
 
@@ -58,14 +59,23 @@ const GaitBehaviour& GaitBehaviours::at(cpg::Gait gait) const {
   return tripod;
 }
 
-void ControllerParams::validate(const std::string& where) const {
-  cpg.validate(where + ".cpg");
-  forward_model.validate(where + ".forward_model");
-  integrator.validate(where + ".integrator");
-  reflexes.validate(where + ".reflexes");
-  gap.validate(where + ".gap");
-  climb.validate(where + ".climb");
-  faults.validate(where + ".faults");
+void ControllerParams::validate(std::string_view where) const {
+  const std::string w(where);
+  cpg.validate(w + ".cpg");
+  forward_model.validate(w + ".forward_model");
+  integrator.validate(w + ".integrator");
+  reflexes.validate(w + ".reflexes");
+  gap.validate(w + ".gap");
+  climb.validate(w + ".climb");
+  faults.validate(w + ".faults");
+}
+
+ControllerState make_controller_state(const ControllerParams& params, cpg::Gait gait) {
+  ControllerState s;
+  s.cpg = cpg::make_cpg_state(params.cpg, cpg::gait_mi(gait));
+  s.monitor = FaultMonitor(params.faults);
+  s.input.mi = cpg::gait_mi(gait);
+  return s;
 }
 
 std::optional<int> gait_output(cpg::Gait gait) {
@@ -83,14 +93,42 @@ Controller::Controller(const ControllerParams& params, cpg::Gait gait, std::uint
 
 Controller::Controller(const ControllerParams& params, cpg::Gait gait,
                        std::array<LegForwardModel, kLegCount> models)
-    : params_(params),
-      gait_(gait),
-      cpg_(params.cpg, cpg::gait_mi(gait)),
-      models_(std::move(models)),
-      monitor_(params.faults) {
+    : params_(params), gait_(gait), models_(std::move(models)) {
+  params_.cpg.validate("cpg");  // the CPG's own errors first, as cpg::Cpg reports them
   params_.validate("controller");
+  for (std::size_t i = 0; i < kLegCount; ++i) {
+    start_reservoir_states_[i] = models_[i].network().reservoir().state();
+  }
+  state_ = make_controller_state(params_, gait);
   set_gait(gait);
   set_learning(false);
+}
+
+void Controller::reset() {
+  for (std::size_t i = 0; i < kLegCount; ++i) models_[i].restart(start_reservoir_states_[i]);
+  state_ = make_controller_state(params_, gait_);
+  set_gait(gait_);
+}
+
+std::array<reservoir::Esn, kLegCount> Controller::networks() const {
+  return {models_[0].network(), models_[1].network(), models_[2].network(),
+          models_[3].network(), models_[4].network(), models_[5].network()};
+}
+
+std::array<const reservoir::Esn*, kLegCount> Controller::network_ptrs() const {
+  std::array<const reservoir::Esn*, kLegCount> out{};
+  for (std::size_t i = 0; i < kLegCount; ++i) out[i] = &models_[i].network();
+  return out;
+}
+
+std::array<Eigen::MatrixXd, kLegCount> Controller::readouts() const {
+  std::array<Eigen::MatrixXd, kLegCount> out;
+  for (std::size_t i = 0; i < kLegCount; ++i) out[i] = models_[i].readout();
+  return out;
+}
+
+void Controller::set_readouts(const std::array<Eigen::MatrixXd, kLegCount>& w_out) {
+  for (std::size_t i = 0; i < kLegCount; ++i) models_[i].set_readout(w_out[i]);
 }
 
 void Controller::set_gait(cpg::Gait gait) {
@@ -104,44 +142,46 @@ void Controller::set_gait(cpg::Gait gait) {
   }
   gait_ = gait;
   output_ = out.value_or(0);
-  input_.mi = cpg::gait_mi(gait);
+  state_.input.mi = cpg::gait_mi(gait);
 }
 
 void Controller::set_learning(bool on) {
   for (int i = 0; i < kLegCount; ++i) {
-    models_[static_cast<std::size_t>(i)].set_learning(on && !foot_faulty(monitor_.leg_faults(i)));
+    models_[static_cast<std::size_t>(i)].set_learning(on &&
+                                                      !foot_faulty(state_.monitor.leg_faults(i)));
   }
 }
 
 void Controller::isolate_faulty_legs() {
   for (int i = 0; i < kLegCount; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const std::uint8_t bits = monitor_.leg_faults(i);
-    telemetry_.legs[k].fault = bits;
+    const std::uint8_t bits = state_.monitor.leg_faults(i);
+    state_.telemetry.legs[k].fault = bits;
     if (!foot_faulty(bits)) continue;
     // The foot signal is not to be trusted: no learning from it, and no reflex or backbone
     // drive out of its error.
     if (models_[k].learning()) models_[k].set_learning(false);
-    auto& d = drives_[k];
+    auto& d = state_.drives[k];
     d.drive = d.drive_prev = d.integral = d.elevation = 0.0;
-    telemetry_.legs[k].drive = telemetry_.legs[k].drive_prev = telemetry_.legs[k].elevation = 0.0;
+    state_.telemetry.legs[k].drive = state_.telemetry.legs[k].drive_prev =
+        state_.telemetry.legs[k].elevation = 0.0;
   }
   for (int s = 0; s < kRangeSensorCount; ++s) {
-    telemetry_.range_faults[static_cast<std::size_t>(s)] = monitor_.range_faults(s);
+    state_.telemetry.range_faults[static_cast<std::size_t>(s)] = state_.monitor.range_faults(s);
   }
 }
 
 void Controller::run_forward_models(const SensorFrame& frame, const cpg::CpgOutput& out) {
   for (std::size_t i = 0; i < kLegCount; ++i) {
-    auto& leg = telemetry_.legs[i];
+    auto& leg = state_.telemetry.legs[i];
     leg.stance = out.stance[i];
     leg.efference = out.efference_copy[i];
     leg.fm = models_[i].step(leg.efference, leg.stance, frame.foot_contact[i], output_);
-    step_error_integrator(params_.integrator, drives_[i], leg.stance, leg.fm.filtered_error,
-                          out.mi);
-    leg.drive = drives_[i].drive;
-    leg.drive_prev = drives_[i].drive_prev;
-    leg.elevation = drives_[i].elevation;
+    error_integrator_step(params_.integrator, state_.drives[i],
+                          {leg.stance, leg.fm.filtered_error, out.mi});
+    leg.drive = state_.drives[i].drive;
+    leg.drive_prev = state_.drives[i].drive_prev;
+    leg.elevation = state_.drives[i].elevation;
   }
 }
 
@@ -153,19 +193,19 @@ void Controller::plan_reflexes() {
   const bool active = params_.ablation.adaptation && params_.ablation.reflexes;
   for (const Leg leg : kAllLegs) {
     const auto i = static_cast<std::size_t>(leg_index(leg));
-    auto& offsets = input_.offsets[i];
+    auto& offsets = state_.input.offsets[i];
     offsets = cpg::LegOffsets{};
-    auto& t = telemetry_.legs[i];
-    t.reflex = active ? leg_reflex(rp, leg, drives_[i]) : LegReflex{};
+    auto& t = state_.telemetry.legs[i];
+    t.reflex = active ? leg_reflex(rp, leg, state_.drives[i]) : LegReflex{};
     offsets.shift(LegJoint::CTr, t.reflex.ctr_offset_deg);
     offsets.shift(LegJoint::FTi, t.reflex.fti_offset_deg);
     offsets.elevate = offsets.hold_tc = t.reflex.elevate;
-    telemetry_.adaptive_event |= t.reflex.searching || t.reflex.elevate;
+    state_.telemetry.adaptive_event |= t.reflex.searching || t.reflex.elevate;
   }
 }
 
 double Controller::trusted_foot_target(Leg leg) const {
-  const auto& t = telemetry_.legs[static_cast<std::size_t>(leg_index(leg))];
+  const auto& t = state_.telemetry.legs[static_cast<std::size_t>(leg_index(leg))];
   // A faulty foot sensor is replaced by what its forward model expects it to read.
   return foot_faulty(t.fault) ? t.fm.prediction : t.fm.target;
 }
@@ -174,60 +214,62 @@ void Controller::plan_backbone(const SensorFrame& frame) {
   const auto& b = behaviour();
   const bool adapt = params_.ablation.adaptation;
   const auto& jp = params_.cpg.joints;
-  input_.bj_command.reset();
-  telemetry_.gap_phase = GapPhase::Idle;
-  telemetry_.obstacle = 0.0;
+  state_.input.bj_command.reset();
+  state_.telemetry.gap_phase = GapPhase::Idle;
+  state_.telemetry.obstacle = 0.0;
   if (adapt && b.backbone == BackboneMode::Gap) {
-    const auto gap = step_gap_backbone(params_.gap, gap_, drives_);
-    telemetry_.gap_phase = gap.phase;
-    if (params_.ablation.backbone) input_.bj_command = gap.bj_command;
+    const auto gap = gap_backbone_step(params_.gap, state_.gap, state_.drives);
+    state_.telemetry.gap_phase = gap.phase;
+    if (params_.ablation.backbone) state_.input.bj_command = gap.bj_command;
     if (params_.ablation.reflexes) {
       for (const Leg leg : kAllLegs) {
         const auto i = static_cast<std::size_t>(leg_index(leg));
         const auto& r = jp.ranges.at(leg_position(leg));
         const double tc = gap.tc_max_shift[i] * deg_per_unit(r.tc_deg, jp.tc_network);
-        input_.offsets[i].max_shift_deg[0] += tc;
-        input_.offsets[i].max_shift_deg[2] += gap.fti_max_shift_deg[i];
-        telemetry_.legs[i].tc_max_shift_deg = tc;
-        telemetry_.legs[i].fti_max_shift_deg = gap.fti_max_shift_deg[i];
+        state_.input.offsets[i].max_shift_deg[0] += tc;
+        state_.input.offsets[i].max_shift_deg[2] += gap.fti_max_shift_deg[i];
+        state_.telemetry.legs[i].tc_max_shift_deg = tc;
+        state_.telemetry.legs[i].fti_max_shift_deg = gap.fti_max_shift_deg[i];
       }
     }
-    telemetry_.adaptive_event |= gap.phase != GapPhase::Idle;
+    state_.telemetry.adaptive_event |= gap.phase != GapPhase::Idle;
   } else if (adapt && b.backbone == BackboneMode::Climb && params_.ablation.backbone) {
     ClimbBackboneInput in;
     in.range = frame.range;
     in.front_foot_target = 0.5 * (trusted_foot_target(Leg::R1) + trusted_foot_target(Leg::L1));
     in.bj_angle = rad_to_bj_units(jp, frame.joint_angle_rad[kBackboneJoint]);
-    const auto climb = step_climb_backbone(params_.climb, climb_, in);
-    input_.bj_command = climb.bj_command;
-    telemetry_.obstacle = climb.obstacle;
+    const auto climb = climb_backbone_step(params_.climb, state_.climb, in);
+    state_.input.bj_command = climb.bj_command;
+    state_.telemetry.obstacle = climb.obstacle;
     for (const Leg leg : {Leg::R2, Leg::L2}) {
       const auto i = static_cast<std::size_t>(leg_index(leg));
       const auto& r = jp.ranges.at(1);
-      input_.offsets[i].shift(LegJoint::CTr,
-                              -climb.middle_push * deg_per_unit(r.ctr_deg, jp.ctr_network));
-      input_.offsets[i].shift(LegJoint::FTi,
-                              climb.middle_push * deg_per_unit(r.fti_deg, jp.fti_network));
+      state_.input.offsets[i].shift(LegJoint::CTr,
+                                    -climb.middle_push * deg_per_unit(r.ctr_deg, jp.ctr_network));
+      state_.input.offsets[i].shift(LegJoint::FTi,
+                                    climb.middle_push * deg_per_unit(r.fti_deg, jp.fti_network));
     }
-    telemetry_.adaptive_event |= std::abs(climb.bj_command - jp.bj_normal) > 1e-9;
+    state_.telemetry.adaptive_event |= std::abs(climb.bj_command - jp.bj_normal) > 1e-9;
   }
-  telemetry_.bj_command = input_.bj_command.value_or(jp.bj_normal);
+  state_.telemetry.bj_command = state_.input.bj_command.value_or(jp.bj_normal);
 }
 
 MotorCommand Controller::step(const SensorFrame& raw) {
-  const SensorFrame& frame = monitor_.observe(raw, last_command_, has_last_command_);
-  input_.yaw_rad = std::isfinite(frame.yaw_rad) ? frame.yaw_rad : 0.0;
-  const cpg::CpgOutput& out = cpg_.step(input_);
+  const SensorFrame& frame =
+      state_.monitor.observe(raw, state_.last_command, state_.has_last_command);
+  state_.input.yaw_rad = std::isfinite(frame.yaw_rad) ? frame.yaw_rad : 0.0;
+  state_.cpg_output = cpg::cpg_step(params_.cpg, state_.cpg, state_.input);
+  const cpg::CpgOutput& out = state_.cpg_output;
   run_forward_models(frame, out);
   isolate_faulty_legs();
-  telemetry_.adaptive_event = false;
+  state_.telemetry.adaptive_event = false;
   plan_reflexes();
   plan_backbone(frame);
   for (const double q : out.command.target_rad) {
     if (!std::isfinite(q)) throw NumericalError("controller: non-finite joint target");
   }
-  last_command_ = out.command;
-  has_last_command_ = true;
+  state_.last_command = out.command;
+  state_.has_last_command = true;
   return out.command;
 }
 

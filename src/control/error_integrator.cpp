@@ -44,7 +44,7 @@ std::span<const std::pair<ElevationRule, std::string_view>> enum_names(Elevation
   return kElevationRuleNames;
 }
 
-void ErrorIntegratorParams::validate(const std::string& where) const {
+void ErrorIntegratorParams::validate(std::string_view where) const {
   require_in(where, "search_threshold", search_threshold, 0.0, 2.0);
   require_positive(where, "drive_max", drive_max);
   require_in(where, "kp_base", kp_base, 0.0, 1e6);
@@ -58,8 +58,10 @@ bool warmed_up(const ErrorIntegratorParams& params, const ErrorIntegratorState& 
   return state.steps >= params.warmup_steps;
 }
 
-void step_error_integrator(const ErrorIntegratorParams& params, ErrorIntegratorState& state,
-                           bool stance, double filtered_error, double mi) {
+void error_integrator_step(const ErrorIntegratorParams& params, ErrorIntegratorState& state,
+                           const ErrorIntegratorIn& in) {
+  const bool stance = in.stance;
+  const double filtered_error = in.filtered_error;
   if (!warmed_up(params, state)) {
     ++state.steps;
     state.last_error = filtered_error;
@@ -67,7 +69,7 @@ void step_error_integrator(const ErrorIntegratorParams& params, ErrorIntegratorS
     return;
   }
   if (stance) {
-    stance_step(params, state, filtered_error, mi);
+    stance_step(params, state, filtered_error, in.mi);
   } else {
     swing_step(params, state, filtered_error);
   }

@@ -50,7 +50,7 @@ std::string range_fault_names(std::uint8_t bits) {
   return bit_names(bits, kNames);
 }
 
-void FaultMonitorParams::validate(const std::string& where) const {
+void FaultMonitorParams::validate(std::string_view where) const {
   require_in(where, "stuck_steps", stuck_steps, 2, kMaxWindowSteps);
   require_in(where, "follow_window_steps", follow_window_steps, 2, kMaxWindowSteps);
   require_in(where, "follow_min_span_deg", follow_min_span_deg, 0.0, kMaxSpanDeg, Bounds::OpenLow);

@@ -1,5 +1,8 @@
 #include "neurohex/control/forward_model.hpp"
 
+#include <string>
+#include <vector>
+
 #include "neurohex/core/validate.hpp"
 
 namespace neurohex::control {
@@ -22,49 +25,57 @@ reservoir::EsnParams robot_esn_params() {
   return p;
 }
 
-void TemplateParams::validate(const std::string& where) const {
+void TemplateParams::validate(std::string_view where) const {
   require_in(where, "lag_steps", lag_steps, 0, kMaxTemplateLag);
 }
 
-void ForwardModelParams::validate(const std::string& where) const {
-  esn.validate(where + ".esn");
-  foot.validate(where + ".foot");
-  template_predictor.validate(where + ".template");
+void ForwardModelParams::validate(std::string_view where) const {
+  const std::string w(where);
+  esn.validate(w + ".esn");
+  foot.validate(w + ".foot");
+  template_predictor.validate(w + ".template");
 }
 
 LegForwardModel::LegForwardModel(const ForwardModelParams& params, int outputs, std::uint64_t seed)
-    : params_(params), network_(params.esn, 1, outputs, seed) {
-  stance_history_.fill(true);
-}
+    : params_(params), network_(params.esn, 1, outputs, seed) {}
 
 LegForwardModel::LegForwardModel(const ForwardModelParams& params, reservoir::Esn network)
-    : params_(params), network_(std::move(network)) {
-  stance_history_.fill(true);
-}
+    : params_(params), network_(std::move(network)) {}
 
 void LegForwardModel::reset_state() {
   network_.reset_state();
-  foot_ = FootSignalState{};
-  stance_history_.fill(true);
-  history_head_ = 0;
-  template_state_ = -1.0;
+  state_ = ForwardModelState{};
+}
+
+void LegForwardModel::restart(const Eigen::VectorXd& reservoir_state) {
+  reset_state();
+  network_.reservoir().set_state(reservoir_state);
+}
+
+void LegForwardModel::set_readout(const Eigen::MatrixXd& w_out) {
+  auto& readout = network_.readout();
+  std::vector<Eigen::MatrixXd> cov;
+  cov.reserve(static_cast<std::size_t>(readout.covariance_count()));
+  for (int k = 0; k < readout.covariance_count(); ++k) cov.push_back(readout.covariance(k));
+  readout.set(w_out, cov);
 }
 
 double LegForwardModel::template_prediction(bool stance) {
-  const auto size = static_cast<int>(stance_history_.size());
-  stance_history_[static_cast<std::size_t>(history_head_)] = stance;
-  const int read = (history_head_ - params_.template_predictor.lag_steps + size) % size;
-  history_head_ = (history_head_ + 1) % size;
-  const double signal = stance_history_[static_cast<std::size_t>(read)] ? -1.0 : 1.0;
+  auto& s = state_;
+  const auto size = static_cast<int>(s.stance_history.size());
+  s.stance_history[static_cast<std::size_t>(s.history_head)] = stance;
+  const int read = (s.history_head - params_.template_predictor.lag_steps + size) % size;
+  s.history_head = (s.history_head + 1) % size;
+  const double signal = s.stance_history[static_cast<std::size_t>(read)] ? -1.0 : 1.0;
   const double a = params_.foot.target_retention;
-  template_state_ = (1.0 - a) * signal + a * template_state_;
-  return template_state_;
+  s.template_state = (1.0 - a) * signal + a * s.template_state;
+  return s.template_state;
 }
 
 ForwardModelStep LegForwardModel::step(double efference, bool stance, double foot_contact,
                                        int gait_output) {
   ForwardModelStep out;
-  out.target = update_target(params_.foot, foot_, foot_contact);
+  out.target = foot_target_step(params_.foot, state_.foot, foot_contact);
   if (params_.predictor == Predictor::Template) {
     out.prediction = template_prediction(stance);
   } else {
@@ -72,8 +83,8 @@ ForwardModelStep LegForwardModel::step(double efference, bool stance, double foo
     out.prediction = network_.predict(gait_output);
     network_.train(gait_output, out.target);
   }
-  out.filtered_error = update_error(params_.foot, foot_, out.prediction);
-  out.error = foot_.error;
+  out.filtered_error = foot_error_step(params_.foot, state_.foot, out.prediction);
+  out.error = state_.foot.error;
   return out;
 }
 

@@ -6,7 +6,7 @@
 
 namespace neurohex::control {
 
-void ReflexParams::validate(const std::string& where) const {
+void ReflexParams::validate(std::string_view where) const {
   require_positive(where, "drive_scale", drive_scale);
   require_in(where, "ctr_gain_deg", ctr_gain_deg, 0.0, 1e4);
   require_in(where, "fti_gain_deg", fti_gain_deg, 0.0, 1e4);

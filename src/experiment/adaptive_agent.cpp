@@ -4,7 +4,8 @@
 
 #include <cmath>
 #include <limits>
-#include <numbers>
+
+#include "neurohex/core/units.hpp"
 
 namespace neurohex::experiment {
 
@@ -33,7 +34,7 @@ std::string ablation_name(const control::ControllerParams& p) {
   return name.empty() ? "full" : name;
 }
 
-AdaptiveAgent::AdaptiveAgent(std::unique_ptr<control::Controller> controller, long stats_skip_steps)
+AdaptiveAgent::AdaptiveAgent(std::shared_ptr<control::Controller> controller, long stats_skip_steps)
     : controller_(std::move(controller)), skip_steps_(stats_skip_steps) {
   report_.has_stance = true;
 }
@@ -43,7 +44,17 @@ std::string AdaptiveAgent::name() const {
 }
 
 void AdaptiveAgent::reset(std::uint64_t) {
+  controller_->reset();
   steps_ = 0;
+  report_ = AgentReport{};
+  report_.has_stance = true;
+  stats_ = {};
+  searching_events_ = {};
+  elevation_events_ = {};
+  was_searching_ = {};
+  was_elevating_ = {};
+  bj_max_deg_ = kNoBjMaxDeg;
+  bj_min_deg_ = kNoBjMinDeg;
 }
 
 MotorCommand AdaptiveAgent::step(const SensorFrame& frame) {
@@ -60,7 +71,7 @@ MotorCommand AdaptiveAgent::step(const SensorFrame& frame) {
     was_searching_[i] = leg.reflex.searching;
     was_elevating_[i] = leg.reflex.elevate;
   }
-  const double bj_deg = frame.joint_angle_rad[kBackboneJoint] * 180.0 / std::numbers::pi;
+  const double bj_deg = rad_to_deg(frame.joint_angle_rad[kBackboneJoint]);
   if (std::isfinite(bj_deg)) {  // a broken BJ sensor must not poison the extremes
     bj_max_deg_ = std::max(bj_max_deg_, bj_deg);
     bj_min_deg_ = std::min(bj_min_deg_, bj_deg);

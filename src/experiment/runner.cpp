@@ -9,9 +9,9 @@
 #include "neurohex/core/atomic_file.hpp"
 #include "neurohex/core/error.hpp"
 #include "neurohex/experiment/adaptive_agent.hpp"
+#include "neurohex/experiment/episode.hpp"
 #include "neurohex/experiment/progress.hpp"
 #include "neurohex/experiment/series_log.hpp"
-#include "neurohex/sim/success.hpp"
 
 namespace neurohex::experiment {
 
@@ -140,15 +140,14 @@ RunResult run_scenario(const RunConfig& config, Agent& agent, const RunOptions& 
   config.validate("run");
   sim::WorldParams wp = config.world;
   wp.terrain.kind = config.scenario;
-  sim::World world(wp);
   const long steps = static_cast<long>(config.resolved_steps());
+  Episode episode(wp, &agent, config.contact_threshold, steps);
+  sim::World& world = episode.world();
   const auto seed = static_cast<std::uint64_t>(config.seed);
 
   RunResult r;
   r.layout = world.layout();
   r.mass_kg = world.mass_kg();
-  sim::SuccessJudge judge(config.scenario, world.layout());
-  ContactAgreementMeter agreement(config.contact_threshold, steps);
   SeriesLog log(options.record_series ? steps : 0, agent.csv_header());
   ProgressBar bar(fmt::format("{} {}", sim::terrain_name(config.scenario),
                               cpg::gait_name(config.resolved_gait())),
@@ -157,28 +156,22 @@ RunResult run_scenario(const RunConfig& config, Agent& agent, const RunOptions& 
   auto t0 = std::chrono::steady_clock::now();
   std::clock_t cpu0 = std::clock();
   try {
-    SensorFrame frame = world.reset(seed);
+    episode.reset(seed);
     t0 = std::chrono::steady_clock::now();
     cpu0 = std::clock();
     r.start = world.start();
-    agent.reset(seed);
-    MetricsMeter meter(world);
     if (options.observer) options.observer->on_step(world, 0);
     for (long t = 1; t <= steps; ++t) {
-      const MotorCommand command = agent.step(frame);
-      const AgentReport report = agent.report();
-      frame = world.step(command);
-      const sim::BodyPose pose = world.body_pose();
-      meter.observe(world);
-      judge.observe(pose, frame.time_s);
-      if (report.has_stance) agreement.add(report.stance, frame.foot_contact);
-      if (options.record_series) log.add(t, command, frame, report.stance, pose, &agent);
+      const EpisodeStep& s = episode.step();
+      if (options.record_series) {
+        log.add(t, s.command, episode.frame(), s.report.stance, s.pose, &agent);
+      }
       if (options.observer) options.observer->on_step(world, t);
       r.steps_done = t;
-      r.metrics = meter.metrics();
+      r.metrics = episode.metrics();
       bar.update(t);
-      if (options.stop_on_success && judge.success().value_or(false)) break;
-      if (options.stop_on_flip && judge.flipped()) break;
+      if (options.stop_on_success && episode.judge().success().value_or(false)) break;
+      if (options.stop_on_flip && episode.judge().flipped()) break;
     }
   } catch (const sim::SimulationError& e) {
     r.status = "unstable";
@@ -189,11 +182,12 @@ RunResult run_scenario(const RunConfig& config, Agent& agent, const RunOptions& 
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.cpu_time_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   r.sim_time_s = static_cast<double>(r.steps_done) * kControlStepS;
+  const sim::SuccessJudge& judge = episode.judge();
   r.flipped = judge.flipped();
   r.success = judge.success();
   if (r.status != "ok" && r.success) r.success = false;
   r.success_time_s = judge.reached_at_s();
-  r.agreement = agreement.result(options.agreement_max_lag, options.agreement_skip_steps);
+  r.agreement = episode.agreement(options.agreement_max_lag, options.agreement_skip_steps);
   r.series_csv = log.text();
   r.summary = summary_json(config, r);
   agent.add_summary(r.summary);

@@ -11,6 +11,7 @@
 #include "neurohex/core/error.hpp"
 #include "neurohex/core/validate.hpp"
 #include "neurohex/experiment/adaptive_agent.hpp"
+#include "neurohex/experiment/episode.hpp"
 #include "neurohex/experiment/progress.hpp"
 #include "neurohex/experiment/weights_sensor_check.hpp"
 
@@ -22,17 +23,22 @@ constexpr std::array<std::pair<TrainProtocol, std::string_view>, 2> kProtocolNam
 
 using Snapshot = std::array<Eigen::MatrixXd, kLegCount>;
 
-/// The robot, its controller and the current frame, walking.
+/// The robot and its controller walking flat ground, through one Episode.
 struct Walk {
-  sim::World& world;
-  std::unique_ptr<control::Controller> controller;
-  SensorFrame frame;
-  long step = 0;
+  std::shared_ptr<control::Controller> controller;
+  AdaptiveAgent agent;
+  Episode episode;
+  long step = 0;  ///< control steps since training started
+
+  Walk(const sim::WorldParams& world, const control::Controller& c)
+      : controller(std::make_shared<control::Controller>(c)),
+        agent(controller, 0),
+        episode(world, &agent, kUnusedContactThreshold) {}
 
   template <class OnStep>
   void steps(long n, OnStep&& on_step) {
     for (long i = 0; i < n; ++i) {
-      frame = world.step(controller->step(frame));
+      episode.step();
       ++step;
       on_step();
     }
@@ -40,35 +46,20 @@ struct Walk {
   void steps(long n) {
     steps(n, [] {});
   }
-  /// Puts the robot back at rest (a new start drawn from `seed`) with a fresh CPG and heading
-  /// keeper in `gait`, keeping the forward models' weights: the state a run starts from.
-  /// Learning is off afterwards, as in a controller built from trained models.
+  /// Puts the robot back at rest (a new start drawn from `seed`) with the controller restarted
+  /// in `gait` (Controller::reset: the forward models' weights are kept): the state a run
+  /// starts from.
   void restart(cpg::Gait gait, std::uint64_t seed) {
-    auto models = std::move(controller->models());
-    for (auto& m : models) m.reset_state();
-    controller =
-        std::make_unique<control::Controller>(controller->params(), gait, std::move(models));
-    frame = world.reset(seed);
+    controller->set_gait(gait);
+    episode.reset(seed);
   }
+
+  /// The contact agreement is not used in training; any threshold will do.
+  static constexpr double kUnusedContactThreshold = 0.5;
 };
 
-Snapshot readouts(const control::Controller& c) {
-  Snapshot s;
-  for (std::size_t i = 0; i < kLegCount; ++i) s[i] = c.models()[i].network().readout().weights();
-  return s;
-}
-
-void set_readouts(control::Controller& c, const Snapshot& s) {
-  for (std::size_t i = 0; i < kLegCount; ++i) {
-    auto& readout = c.models()[i].network().readout();
-    std::vector<Eigen::MatrixXd> cov;
-    for (int k = 0; k < readout.covariance_count(); ++k) cov.push_back(readout.covariance(k));
-    readout.set(s[i], cov);
-  }
-}
-
 void log_weights(std::string& csv, const control::Controller& c, long step, cpg::Gait gait) {
-  const auto& w = c.models()[leg_index(Leg::R1)].network().readout().weights();
+  const auto& w = c.models()[leg_index(Leg::R1)].readout();
   for (Eigen::Index j = 0; j < w.rows(); ++j) {
     csv += fmt::format("{},{},{}", step, cpg::gait_name(gait), j);
     for (Eigen::Index k = 0; k < w.cols(); ++k) csv += fmt::format(",{:.6g}", w(j, k));
@@ -78,7 +69,7 @@ void log_weights(std::string& csv, const control::Controller& c, long step, cpg:
 
 std::string weights_header(const control::Controller& c) {
   std::string h = "step,gait,output";
-  for (int k = 0; k < c.models()[0].network().size(); ++k) h += fmt::format(",w{}", k);
+  for (Eigen::Index k = 0; k < c.models()[0].readout().cols(); ++k) h += fmt::format(",w{}", k);
   return h + "\n";
 }
 
@@ -99,21 +90,19 @@ std::array<double, kLegCount> evaluate(Walk& walk, const TrainConfig& config, cp
 /// Paper protocol: fold the per-gait snapshots into a gated readout (row g = Σ_j W^(g)[j]).
 control::LegNetworks fold_paper_readouts(const control::Controller& c,
                                          const std::vector<Snapshot>& snapshots) {
-  std::array<const reservoir::Esn*, kLegCount> ptrs{};
-  for (std::size_t i = 0; i < kLegCount; ++i) ptrs[i] = &c.models()[i].network();
-  auto nets = control::weights_from_json(control::weights_to_json(ptrs, "{}"), "training");
+  control::Controller folded = c;
+  Snapshot w = folded.readouts();
   for (std::size_t i = 0; i < kLegCount; ++i) {
-    auto& readout = nets[i].readout();
-    Eigen::MatrixXd folded = readout.weights();
     for (std::size_t g = 0; g < snapshots.size(); ++g) {
-      folded.row(static_cast<Eigen::Index>(g)) = snapshots[g][i].colwise().sum();
+      w[i].row(static_cast<Eigen::Index>(g)) = snapshots[g][i].colwise().sum();
     }
-    std::vector<Eigen::MatrixXd> cov;
-    for (int k = 0; k < readout.covariance_count(); ++k) cov.push_back(readout.covariance(k));
-    readout.set(folded, cov);
-    auto params = nets[i].params();
+  }
+  folded.set_readouts(w);
+  auto nets = folded.networks();
+  for (auto& net : nets) {
+    auto params = net.params();
     params.readout.mode = reservoir::ReadoutMode::Gated;
-    nets[i] = reservoir::Esn(params, nets[i].reservoir(), nets[i].readout(), nets[i].seed());
+    net = reservoir::Esn(params, net.reservoir(), net.readout(), net.seed());
   }
   return nets;
 }
@@ -145,14 +134,15 @@ std::span<const std::pair<TrainProtocol, std::string_view>> enum_names(TrainProt
   return kProtocolNames;
 }
 
-void TrainConfig::validate(const std::string& where) const {
+void TrainConfig::validate(std::string_view where) const {
   require_at_least(where, "steps_per_gait", steps_per_gait, 1);
   require_at_least(where, "eval_steps", eval_steps, 1);
   require_at_least(where, "transition_steps", transition_steps, 0);
   require_at_least(where, "weight_log_every", weight_log_every, 1);
   require_at_least(where, "seed", seed, 0);
-  world.validate(where + ".world");
-  controller.validate(where + ".controller");
+  const std::string w(where);
+  world.validate(w + ".world");
+  controller.validate(w + ".controller");
 }
 
 TrainResult train_forward_models(const TrainConfig& config, bool progress) {
@@ -160,15 +150,14 @@ TrainResult train_forward_models(const TrainConfig& config, bool progress) {
   const auto t0 = std::chrono::steady_clock::now();
   sim::WorldParams wp = config.world;
   wp.terrain.kind = sim::TerrainKind::Flat;
-  sim::World world(wp);
   control::ControllerParams cp = config.controller;
   cp.ablation.adaptation = false;  // the pure CPG walks while the models learn
   cp.forward_model.esn.readout.mode = config.protocol == TrainProtocol::Paper
                                           ? reservoir::ReadoutMode::PaperSum
                                           : reservoir::ReadoutMode::Gated;
   const auto seed = static_cast<std::uint64_t>(config.seed);
-  Walk walk{world, std::make_unique<control::Controller>(cp, control::kTrainedGaits[0], seed),
-            world.reset(seed)};
+  Walk walk(wp, control::Controller(cp, control::kTrainedGaits[0], seed));
+  walk.episode.reset(seed);
   TrainResult result;
   result.weights_csv = weights_header(*walk.controller);
   const long total = static_cast<long>(control::kTrainedGaits.size()) *
@@ -191,7 +180,7 @@ TrainResult train_forward_models(const TrainConfig& config, bool progress) {
       if (walk.step % config.weight_log_every == 0)
         log_weights(result.weights_csv, *walk.controller, walk.step, gait);
     });
-    snapshots.push_back(readouts(*walk.controller));
+    snapshots.push_back(walk.controller->readouts());
   }
   walk.controller->set_learning(false);
   const auto measure = [&](cpg::Gait gait) {
@@ -200,22 +189,22 @@ TrainResult train_forward_models(const TrainConfig& config, bool progress) {
   };
   if (config.protocol == TrainProtocol::Paper) {
     for (const auto gait : control::kTrainedGaits) result.nrmse_unrecalled.push_back(measure(gait));
-    const Snapshot final_readout = readouts(*walk.controller);
+    const Snapshot final_readout = walk.controller->readouts();
     for (std::size_t g = 0; g < snapshots.size(); ++g) {
-      set_readouts(*walk.controller, snapshots[g]);  // recall the stored weights of this gait
+      walk.controller->set_readouts(snapshots[g]);  // recall the stored weights of this gait
       result.nrmse.push_back(measure(control::kTrainedGaits[g]));
     }
-    set_readouts(*walk.controller, final_readout);
+    walk.controller->set_readouts(final_readout);
     auto folded = fold_paper_readouts(*walk.controller, snapshots);
     cp.forward_model.esn.readout.mode = reservoir::ReadoutMode::Gated;
-    walk.controller = std::make_unique<control::Controller>(
+    result.controller = std::make_unique<control::Controller>(
         cp, control::kTrainedGaits[0],
         control::forward_models(cp.forward_model, std::move(folded)));
   } else {
     for (const auto gait : control::kTrainedGaits) result.nrmse.push_back(measure(gait));
+    result.controller = std::make_unique<control::Controller>(*walk.controller);
   }
   bar.finish();
-  result.controller = std::move(walk.controller);
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   result.log = {
       {"protocol", std::string(kProtocolNames[config.protocol == TrainProtocol::Paper].second)},
@@ -236,8 +225,6 @@ TrainResult train_forward_models(const TrainConfig& config, bool progress) {
 
 void write_training_outputs(const std::filesystem::path& path, const TrainConfig& config,
                             const TrainResult& result) {
-  std::array<const reservoir::Esn*, kLegCount> ptrs{};
-  for (std::size_t i = 0; i < kLegCount; ++i) ptrs[i] = &result.controller->models()[i].network();
   nlohmann::json meta = result.log;
   meta["controller_yaml"] = YAML::Dump(params_to_yaml(config.controller));
   // The weights file is the commit mark of the set: the old one goes first, the new one is
@@ -246,7 +233,7 @@ void write_training_outputs(const std::filesystem::path& path, const TrainConfig
   remove_old_weights(path);
   write_file_atomically(path.string() + ".log.json", result.log.dump(2) + "\n");
   write_file_atomically(path.string() + ".weights.csv", result.weights_csv);
-  control::save_weights(path, ptrs, meta.dump());
+  control::save_weights(path, result.controller->network_ptrs(), meta.dump());
 }
 
 }  // namespace neurohex::experiment

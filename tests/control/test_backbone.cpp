@@ -16,7 +16,7 @@ std::array<ErrorIntegratorState, kLegCount> legs_with_front_drive(double a_prev)
 TEST(GapBackbone, IdleOnFlatGround) {
   GapBackboneParams p;
   GapBackboneState s;
-  const auto out = step_gap_backbone(p, s, legs_with_front_drive(10.0));
+  const auto out = gap_backbone_step(p, s, legs_with_front_drive(10.0));
   EXPECT_EQ(out.phase, GapPhase::Idle);
   EXPECT_DOUBLE_EQ(out.bj_command, p.normal_command);
 }
@@ -25,21 +25,21 @@ TEST(GapBackbone, LeansUpThenDownThenNormal) {
   GapBackboneParams p;
   GapBackboneState s;
   const auto lost = legs_with_front_drive(400.0);
-  const auto up = step_gap_backbone(p, s, lost);
+  const auto up = gap_backbone_step(p, s, lost);
   EXPECT_EQ(up.phase, GapPhase::LeanUp);
   EXPECT_NEAR(up.bj_command, p.normal_command + p.drive_cap / p.up_divisor, 1e-12);
   EXPECT_GT(up.tc_max_shift[leg_index(Leg::R1)], 0.0);
   EXPECT_LE(up.tc_max_shift[leg_index(Leg::R1)], p.tc_shift_max);
   const auto calm = legs_with_front_drive(0.0);  // the sequence runs on without the trigger
   GapBackboneOutput out;
-  for (int i = 1; i < p.up_steps + 1; ++i) out = step_gap_backbone(p, s, calm);
+  for (int i = 1; i < p.up_steps + 1; ++i) out = gap_backbone_step(p, s, calm);
   EXPECT_EQ(out.phase, GapPhase::BendDown);
   EXPECT_DOUBLE_EQ(out.bj_command, p.down_command);
-  for (int i = p.up_steps + 1; i < p.down_end_step + 1; ++i) out = step_gap_backbone(p, s, calm);
+  for (int i = p.up_steps + 1; i < p.down_end_step + 1; ++i) out = gap_backbone_step(p, s, calm);
   EXPECT_EQ(out.phase, GapPhase::Normal);
   for (int i = p.down_end_step + 1; i < p.sequence_steps + 1; ++i)
-    out = step_gap_backbone(p, s, calm);
-  EXPECT_EQ(step_gap_backbone(p, s, calm).phase, GapPhase::Idle);
+    out = gap_backbone_step(p, s, calm);
+  EXPECT_EQ(gap_backbone_step(p, s, calm).phase, GapPhase::Idle);
 }
 
 TEST(ClimbBackbone, ObstacleAheadTiltsUp) {
@@ -48,7 +48,7 @@ TEST(ClimbBackbone, ObstacleAheadTiltsUp) {
   ClimbBackboneInput in;
   in.range = {0.6, 0.6};
   ClimbBackboneOutput out;
-  for (int i = 0; i < 100; ++i) out = step_climb_backbone(p, s, in);
+  for (int i = 0; i < 100; ++i) out = climb_backbone_step(p, s, in);
   EXPECT_GT(out.bj_command, 0.5);
   EXPECT_LE(out.bj_command, p.bj_max);
 }
@@ -59,7 +59,7 @@ TEST(ClimbBackbone, FrontFeetInAirWithNothingAheadTiltDown) {
   ClimbBackboneInput in;
   in.front_foot_target = 0.95;
   ClimbBackboneOutput out;
-  for (int i = 0; i < 40; ++i) out = step_climb_backbone(p, s, in);
+  for (int i = 0; i < 40; ++i) out = climb_backbone_step(p, s, in);
   EXPECT_TRUE(out.feet_in_air);
   EXPECT_LT(out.bj_command, p.rest_command - 0.1);
 }
@@ -72,7 +72,7 @@ TEST(ClimbBackbone, DownTiltedBackboneReturnsTowardNormal) {
   in.bj_angle = -0.5;
   s.angle = -0.5;
   const double before = s.n4;
-  for (int i = 0; i < 10; ++i) step_climb_backbone(p, s, in);
+  for (int i = 0; i < 10; ++i) climb_backbone_step(p, s, in);
   EXPECT_GT(s.n4, before);  // the [fix]ed N2 fires
 }
 
@@ -82,8 +82,8 @@ TEST(ClimbBackbone, RangeDelayShiftsTheSignal) {
   ClimbBackboneState s;
   ClimbBackboneInput in;
   in.range = {1.0, 1.0};
-  for (int i = 0; i < 20; ++i) EXPECT_DOUBLE_EQ(step_climb_backbone(p, s, in).obstacle, 0.0);
-  EXPECT_GT(step_climb_backbone(p, s, in).obstacle, 0.0);
+  for (int i = 0; i < 20; ++i) EXPECT_DOUBLE_EQ(climb_backbone_step(p, s, in).obstacle, 0.0);
+  EXPECT_GT(climb_backbone_step(p, s, in).obstacle, 0.0);
 }
 
 }  // namespace

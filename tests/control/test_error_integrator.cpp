@@ -16,18 +16,18 @@ ErrorIntegratorParams no_warmup() {
 TEST(ErrorIntegrator, SmallStanceErrorGivesNoDrive) {
   const auto p = no_warmup();
   ErrorIntegratorState s;
-  for (int i = 0; i < 30; ++i) step_error_integrator(p, s, true, 0.3, 0.09);
+  for (int i = 0; i < 30; ++i) error_integrator_step(p, s, {true, 0.3, 0.09});
   EXPECT_EQ(s.drive, 0.0);
 }
 
 TEST(ErrorIntegrator, LostGroundInStanceBuildsDriveThenAPrevInSwing) {
   const auto p = no_warmup();
   ErrorIntegratorState s;
-  for (int i = 0; i < 20; ++i) step_error_integrator(p, s, true, 0.6, 0.09);
+  for (int i = 0; i < 20; ++i) error_integrator_step(p, s, {true, 0.6, 0.09});
   EXPECT_GT(s.drive, 0.0);
   EXPECT_LE(s.drive, p.drive_max);
   const double last = s.drive;
-  step_error_integrator(p, s, false, 0.0, 0.09);
+  error_integrator_step(p, s, {false, 0.0, 0.09});
   EXPECT_DOUBLE_EQ(s.drive_prev, last);
   EXPECT_EQ(s.drive, 0.0);
   EXPECT_EQ(s.integral, 0.0);
@@ -36,7 +36,7 @@ TEST(ErrorIntegrator, LostGroundInStanceBuildsDriveThenAPrevInSwing) {
 TEST(ErrorIntegrator, DriveIsCapped) {
   const auto p = no_warmup();
   ErrorIntegratorState s;
-  for (int i = 0; i < 1000; ++i) step_error_integrator(p, s, true, 1.5, 0.18);
+  for (int i = 0; i < 1000; ++i) error_integrator_step(p, s, {true, 1.5, 0.18});
   EXPECT_DOUBLE_EQ(s.drive, p.drive_max);
 }
 
@@ -44,10 +44,10 @@ TEST(ErrorIntegrator, NegativeOnlyElevationIgnoresSmallPositiveErrors) {
   auto p = no_warmup();
   ErrorIntegratorState s;
   s.was_stance = false;
-  for (int i = 0; i < 12; ++i) step_error_integrator(p, s, false, 0.06, 0.04);
+  for (int i = 0; i < 12; ++i) error_integrator_step(p, s, {false, 0.06, 0.04});
   EXPECT_EQ(s.elevation, 0.0);
   p.elevation_rule = ElevationRule::Reference;
-  for (int i = 0; i < 12; ++i) step_error_integrator(p, s, false, 0.06, 0.04);
+  for (int i = 0; i < 12; ++i) error_integrator_step(p, s, {false, 0.06, 0.04});
   EXPECT_NEAR(s.elevation, 0.72, 1e-12);  // the [ref] rule's false trigger the SPEC warns of
 }
 
@@ -56,10 +56,10 @@ TEST(ErrorIntegrator, HitInSwingElevatesAndStanceResets) {
   ReflexParams rp;
   ErrorIntegratorState s;
   s.was_stance = false;
-  for (int i = 0; i < 5; ++i) step_error_integrator(p, s, false, -0.3, 0.04);
+  for (int i = 0; i < 5; ++i) error_integrator_step(p, s, {false, -0.3, 0.04});
   EXPECT_GT(s.elevation, rp.elevation_trigger);
   EXPECT_TRUE(leg_reflex(rp, Leg::R1, s).elevate);
-  step_error_integrator(p, s, true, -0.3, 0.04);
+  error_integrator_step(p, s, {true, -0.3, 0.04});
   EXPECT_EQ(s.elevation, 0.0);
   EXPECT_FALSE(leg_reflex(rp, Leg::R1, s).elevate);
 }
@@ -68,10 +68,10 @@ TEST(ErrorIntegrator, WarmupSuppressesEverything) {
   ErrorIntegratorParams p;
   p.warmup_steps = 50;
   ErrorIntegratorState s;
-  for (int i = 0; i < 50; ++i) step_error_integrator(p, s, true, 1.0, 0.09);
+  for (int i = 0; i < 50; ++i) error_integrator_step(p, s, {true, 1.0, 0.09});
   EXPECT_EQ(s.drive, 0.0);
   EXPECT_TRUE(warmed_up(p, s));
-  step_error_integrator(p, s, true, 1.0, 0.09);
+  error_integrator_step(p, s, {true, 1.0, 0.09});
   EXPECT_GT(s.drive, 0.0);
 }
 
@@ -79,10 +79,10 @@ TEST(Reflexes, SearchingNeedsTwoStancesWithoutGroundAndDepressesTheLeg) {
   const auto p = no_warmup();
   ReflexParams rp;
   ErrorIntegratorState s;
-  for (int i = 0; i < 10; ++i) step_error_integrator(p, s, true, 0.8, 0.06);
+  for (int i = 0; i < 10; ++i) error_integrator_step(p, s, {true, 0.8, 0.06});
   EXPECT_FALSE(leg_reflex(rp, Leg::R2, s).searching);  // A_prev still 0
-  step_error_integrator(p, s, false, 0.0, 0.06);
-  for (int i = 0; i < 10; ++i) step_error_integrator(p, s, true, 0.8, 0.06);
+  error_integrator_step(p, s, {false, 0.0, 0.06});
+  for (int i = 0; i < 10; ++i) error_integrator_step(p, s, {true, 0.8, 0.06});
   const auto front = leg_reflex(rp, Leg::R2, s);
   EXPECT_TRUE(front.searching);
   EXPECT_LT(front.ctr_offset_deg, 0.0);

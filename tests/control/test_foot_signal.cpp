@@ -21,8 +21,8 @@ TEST(FootSignal, TargetIsFirstOrderLowPass) {
   FootSignalParams p;
   FootSignalState s;
   s.target = -1.0;
-  EXPECT_NEAR(update_target(p, s, 0.0), 0.2 * 1.0 + 0.8 * -1.0, 1e-15);
-  for (int i = 0; i < 200; ++i) update_target(p, s, 0.0);
+  EXPECT_NEAR(foot_target_step(p, s, 0.0), 0.2 * 1.0 + 0.8 * -1.0, 1e-15);
+  for (int i = 0; i < 200; ++i) foot_target_step(p, s, 0.0);
   EXPECT_NEAR(s.target, 1.0, 1e-12);
 }
 
@@ -31,16 +31,16 @@ TEST(FootSignal, ErrorSignSemantics) {
   // Stance expected (prediction −1) but the foot is in the air: positive error (lost ground).
   FootSignalState lost;
   for (int i = 0; i < 50; ++i) {
-    update_target(p, lost, 0.0);
-    update_error(p, lost, -1.0);
+    foot_target_step(p, lost, 0.0);
+    foot_error_step(p, lost, -1.0);
   }
   EXPECT_GT(lost.filtered_error, 0.45);
   // Swing expected (prediction +0.7) but the foot is loaded: negative error (hit something).
   FootSignalState hit;
   hit.target = 0.7;
   for (int i = 0; i < 50; ++i) {
-    update_target(p, hit, 1.0);
-    update_error(p, hit, 0.7);
+    foot_target_step(p, hit, 1.0);
+    foot_error_step(p, hit, 0.7);
   }
   EXPECT_LT(hit.filtered_error, -0.45);
 }

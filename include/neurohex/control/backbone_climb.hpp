@@ -18,6 +18,7 @@
 /// Range preprocessing [ref]: low-pass, amplify, low-pass, delay, amplify, clip to [0, 1].
 #include <array>
 #include <string>
+#include <string_view>
 
 namespace neurohex::control {
 
@@ -39,7 +40,7 @@ struct ClimbBackboneParams {
   double bj_max = 1.0;           ///< clip of the BJ command ([−1,1] units)
   double middle_push = 0.1;  ///< middle legs: CTr −= k·N0, FTi += k·N0 (network units) [ref]
 
-  void validate(const std::string& where) const;
+  void validate(std::string_view where) const;
 
   template <class V>
   void visit_fields(V& v) {
@@ -82,7 +83,7 @@ struct ClimbBackboneOutput {
 };
 
 /// Advances the climbing network by one control step.
-ClimbBackboneOutput step_climb_backbone(const ClimbBackboneParams& params,
+ClimbBackboneOutput climb_backbone_step(const ClimbBackboneParams& params,
                                         ClimbBackboneState& state, const ClimbBackboneInput& input);
 
 }  // namespace neurohex::control

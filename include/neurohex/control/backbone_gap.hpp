@@ -14,6 +14,7 @@
 /// Durations were 80/100/200 steps at the [ref] 0.1 s step; at 27 Hz they are scaled × 2.7.
 #include <array>
 #include <string>
+#include <string_view>
 
 #include "neurohex/control/error_integrator.hpp"
 #include "neurohex/robot.hpp"
@@ -38,7 +39,7 @@ struct GapBackboneParams {
   double tc_shift_max = 0.3;         ///< network units [ref]
   std::array<double, 3> fti_shift_divisor_deg = {15.0, 18.0, 52.0};  ///< front, middle, hind [ref]
 
-  void validate(const std::string& where) const;
+  void validate(std::string_view where) const;
 
   template <class V>
   void visit_fields(V& v) {
@@ -73,7 +74,7 @@ struct GapBackboneOutput {
 };
 
 /// Advances the gap sequence from the six legs' integrator states.
-GapBackboneOutput step_gap_backbone(const GapBackboneParams& params, GapBackboneState& state,
+GapBackboneOutput gap_backbone_step(const GapBackboneParams& params, GapBackboneState& state,
                                     const std::array<ErrorIntegratorState, kLegCount>& legs);
 
 }  // namespace neurohex::control

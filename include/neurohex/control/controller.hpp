@@ -16,6 +16,9 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
+
+#include <Eigen/Core>
 
 #include "neurohex/control/backbone_climb.hpp"
 #include "neurohex/control/backbone_gap.hpp"
@@ -100,7 +103,7 @@ struct ControllerParams {
   FaultMonitorParams faults;  ///< sensor and servo fault detection (fault_monitor.hpp)
 
   /// Throws InputError naming `where` and the key.
-  void validate(const std::string& where) const;
+  void validate(std::string_view where) const;
 
   template <class V>
   void visit_fields(V& v) {
@@ -145,6 +148,27 @@ struct ControllerTelemetry {
   std::array<std::uint8_t, kRangeSensorCount> range_faults{};  ///< fault_monitor.hpp bits
 };
 
+/// Everything of the controller that changes while it runs, apart from the forward models
+/// (their filters are ForwardModelState, their reservoir state lives in the networks).
+/// make_controller_state gives the state at t = 0; Controller::reset() goes back to it.
+struct ControllerState {
+  cpg::CpgState cpg;
+  cpg::CpgOutput cpg_output;
+  cpg::CpgInput input;  ///< what the CPG reads next step: gait MI, offsets, BJ command
+  std::array<ErrorIntegratorState, kLegCount> drives{};
+  GapBackboneState gap;
+  ClimbBackboneState climb;
+  FaultMonitor monitor;
+  ControllerTelemetry telemetry;
+  MotorCommand last_command;  ///< the previous step's command (for the fault monitor)
+  bool has_last_command = false;
+};
+
+/// The state at t = 0 of a controller walking `gait` (validated params).
+ControllerState make_controller_state(const ControllerParams& params, cpg::Gait gait);
+
+/// The adaptive controller. A value type: copying it copies the weights and the state, so a
+/// copy walks on exactly as the original would.
 class Controller {
  public:
   /// Fresh, untrained forward models (six reservoirs from leg_seed(seed, i)), learning on.
@@ -158,18 +182,36 @@ class Controller {
   /// models. Throws NumericalError if a non-finite command would leave the controller.
   MotorCommand step(const SensorFrame& frame);
 
+  /// Back to t = 0 in the current gait: the CPG, the forward models' filters, the error
+  /// integrators, the backbone control and the fault monitor restart, and every reservoir goes
+  /// back to the state it had when the controller was built (the state stored in a weights
+  /// file; zero for fresh networks). Every weight learned so far and the learning switch are
+  /// kept. A run of a reset controller is the run of a newly built one with the same weights.
+  void reset();
+
   /// Changes gait while walking (the CPG moves MI smoothly). Throws InputError when the
   /// reservoir predictor has no trained output for it and adaptation is on.
   void set_gait(cpg::Gait gait);
   cpg::Gait gait() const { return gait_; }
   void set_learning(bool on);
+  /// True when the forward models learn (leg R1's switch; a faulty foot stops its own leg).
+  bool learning() const { return models_[0].learning(); }
 
   const ControllerParams& params() const { return params_; }
-  const ControllerTelemetry& telemetry() const { return telemetry_; }
-  const cpg::CpgOutput& cpg_output() const { return cpg_.output(); }
+  const ControllerState& state() const { return state_; }
+  const ControllerTelemetry& telemetry() const { return state_.telemetry; }
+  const cpg::CpgOutput& cpg_output() const { return state_.cpg_output; }
   const std::array<LegForwardModel, kLegCount>& models() const { return models_; }
-  const FaultMonitor& faults() const { return monitor_; }
-  std::array<LegForwardModel, kLegCount>& models() { return models_; }
+  const FaultMonitor& faults() const { return state_.monitor; }
+
+  /// Copies of the six networks (weights and reservoir state), for saving or a new controller.
+  std::array<reservoir::Esn, kLegCount> networks() const;
+  /// The six networks as the weights file writes them.
+  std::array<const reservoir::Esn*, kLegCount> network_ptrs() const;
+  /// The readout weights W_out of the six legs.
+  std::array<Eigen::MatrixXd, kLegCount> readouts() const;
+  /// Replaces the six readouts (same shapes), keeping their covariances and everything else.
+  void set_readouts(const std::array<Eigen::MatrixXd, kLegCount>& w_out);
 
  private:
   void run_forward_models(const SensorFrame& frame, const cpg::CpgOutput& out);
@@ -182,16 +224,9 @@ class Controller {
   ControllerParams params_;
   cpg::Gait gait_;
   int output_ = 0;
-  cpg::Cpg cpg_;
   std::array<LegForwardModel, kLegCount> models_;
-  std::array<ErrorIntegratorState, kLegCount> drives_{};
-  GapBackboneState gap_;
-  ClimbBackboneState climb_;
-  cpg::CpgInput input_;
-  ControllerTelemetry telemetry_;
-  FaultMonitor monitor_;
-  MotorCommand last_command_;
-  bool has_last_command_ = false;
+  std::array<Eigen::VectorXd, kLegCount> start_reservoir_states_;  ///< x at construction
+  ControllerState state_;
 };
 
 }  // namespace neurohex::control

@@ -13,6 +13,7 @@
 ///   reflex.
 #include <span>
 #include <string>
+#include <string_view>
 #include <utility>
 
 namespace neurohex::control {
@@ -37,7 +38,7 @@ struct ErrorIntegratorParams {
   ElevationRule elevation_rule = ElevationRule::NegativeOnly;  ///< chosen by measurement
   int warmup_steps = 300;  ///< ≈ 11 s at 27 Hz, several gait periods [choose; ref 1000 at 10 Hz]
 
-  void validate(const std::string& where) const;
+  void validate(std::string_view where) const;
 
   template <class V>
   void visit_fields(V& v) {
@@ -67,8 +68,15 @@ struct ErrorIntegratorState {
 /// True once the warm-up is over.
 bool warmed_up(const ErrorIntegratorParams& params, const ErrorIntegratorState& state);
 
-/// Advances one leg by one control step with its stance flag, ē(t) and the CPG's MI.
-void step_error_integrator(const ErrorIntegratorParams& params, ErrorIntegratorState& state,
-                           bool stance, double filtered_error, double mi);
+/// What one leg's integrator reads each step.
+struct ErrorIntegratorIn {
+  bool stance = true;           ///< the CPG's stance flag
+  double filtered_error = 0.0;  ///< ē(t)
+  double mi = 0.0;              ///< the CPG's effective MI
+};
+
+/// Advances one leg by one control step.
+void error_integrator_step(const ErrorIntegratorParams& params, ErrorIntegratorState& state,
+                           const ErrorIntegratorIn& in);
 
 }  // namespace neurohex::control

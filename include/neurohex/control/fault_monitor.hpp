@@ -66,7 +66,7 @@ struct FaultMonitorParams {
   /// Windows in a row that must fail [choose: 3, 12 s; a leg blocked by an edge recovers sooner].
   int follow_windows = 3;
 
-  void validate(const std::string& where) const;
+  void validate(std::string_view where) const;
 
   template <class V>
   void visit_fields(V& v) {

@@ -6,6 +6,7 @@
 ///     e(t) = d(t) − ŷ(t)               (+ in stance: lost ground; − in swing: hit something)
 ///     ē(t) = α_e·ē(t−1) + (1 − α_e)·e(t)   (α_e = 0.95)
 #include <string>
+#include <string_view>
 
 namespace neurohex::control {
 
@@ -15,7 +16,7 @@ struct FootSignalParams {
   double error_retention = 0.95;  ///< α_e: weight of ē(t−1) in the error low-pass [SPEC §3.5]
 
   /// Throws InputError unless both retentions lie in [0, 1).
-  void validate(const std::string& where) const;
+  void validate(std::string_view where) const;
 
   template <class V>
   void visit_fields(V& v) {
@@ -35,9 +36,10 @@ struct FootSignalState {
 double contact_to_signal(double foot_contact);
 
 /// Advances the target low-pass with a new foot contact f and returns d(t).
-double update_target(const FootSignalParams& params, FootSignalState& state, double foot_contact);
+double foot_target_step(const FootSignalParams& params, FootSignalState& state,
+                        double foot_contact);
 
-/// Records e(t) = d(t) − ŷ(t), advances ē and returns ē(t). Call after update_target.
-double update_error(const FootSignalParams& params, FootSignalState& state, double prediction);
+/// Records e(t) = d(t) − ŷ(t), advances ē and returns ē(t). Call after foot_target_step.
+double foot_error_step(const FootSignalParams& params, FootSignalState& state, double prediction);
 
 }  // namespace neurohex::control

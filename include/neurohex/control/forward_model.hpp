@@ -13,6 +13,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include "neurohex/control/foot_signal.hpp"
@@ -37,7 +38,7 @@ struct TemplateParams {
   /// docs/control.md; lift-off lags the CTr rise by ≈ 2 steps in the recordings].
   int lag_steps = 2;
 
-  void validate(const std::string& where) const;
+  void validate(std::string_view where) const;
 
   template <class V>
   void visit_fields(V& v) {
@@ -58,7 +59,7 @@ struct ForwardModelParams {
   Predictor predictor = Predictor::Reservoir;
   TemplateParams template_predictor;
 
-  void validate(const std::string& where) const;
+  void validate(std::string_view where) const;
 
   template <class V>
   void visit_fields(V& v) {
@@ -75,6 +76,23 @@ struct ForwardModelStep {
   double prediction = -1.0;     ///< ŷ(t)
   double error = 0.0;           ///< e(t) = d − ŷ
   double filtered_error = 0.0;  ///< ē(t)
+};
+
+/// What changes in one leg's model while it runs, apart from the reservoir's own state (which
+/// lives in the network, reservoir/esn.hpp): the foot-signal filters and the template
+/// predictor's buffer.
+struct ForwardModelState {
+  FootSignalState foot;
+  std::array<bool, kMaxTemplateLag + 1> stance_history = make_stance_history();
+  int history_head = 0;
+  double template_state = -1.0;  ///< low-passed template prediction
+
+  /// A full buffer of stance flags (the robot starts standing).
+  static std::array<bool, kMaxTemplateLag + 1> make_stance_history() {
+    std::array<bool, kMaxTemplateLag + 1> h{};
+    h.fill(true);
+    return h;
+  }
 };
 
 class LegForwardModel {
@@ -94,6 +112,13 @@ class LegForwardModel {
   bool learning() const { return network_.learning(); }
   /// Clears the reservoir state, the filters and the template buffer; keeps the weights.
   void reset_state();
+  /// Restarts the filters and the template buffer and puts the reservoir back into
+  /// `reservoir_state` (x); keeps every weight.
+  void restart(const Eigen::VectorXd& reservoir_state);
+  /// Replaces the readout weights W_out (same shape), keeping its covariances.
+  void set_readout(const Eigen::MatrixXd& w_out);
+  const Eigen::MatrixXd& readout() const { return network_.readout().weights(); }
+  const ForwardModelState& state() const { return state_; }
 
   const reservoir::Esn& network() const { return network_; }
   reservoir::Esn& network() { return network_; }
@@ -104,10 +129,7 @@ class LegForwardModel {
 
   ForwardModelParams params_;
   reservoir::Esn network_;
-  FootSignalState foot_;
-  std::array<bool, kMaxTemplateLag + 1> stance_history_{};
-  int history_head_ = 0;
-  double template_state_ = -1.0;
+  ForwardModelState state_;
 };
 
 /// The seed of leg i's reservoir from a base seed: six legs, six different reservoirs.

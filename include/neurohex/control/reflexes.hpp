@@ -9,6 +9,7 @@
 /// - **Elevation** (swing, hit something): when E > E_trigger the leg is lifted to the top of
 ///   its CTr range, the tibia goes to a fixed extension and TC is held, to step over the object.
 #include <string>
+#include <string_view>
 
 #include "neurohex/control/error_integrator.hpp"
 #include "neurohex/robot.hpp"
@@ -28,7 +29,7 @@ struct ReflexParams {
   bool searching = true;                ///< searching reflex on
   bool elevation = true;                ///< elevation reflex on
 
-  void validate(const std::string& where) const;
+  void validate(std::string_view where) const;
 
   template <class V>
   void visit_fields(V& v) {

@@ -28,10 +28,11 @@ struct PredictionStats {
 
 class AdaptiveAgent final : public Agent {
  public:
-  /// Takes ownership of a constructed controller. `stats_skip_steps` leading steps are left
-  /// out of the NRMSE (filters charging after reset).
-  AdaptiveAgent(std::unique_ptr<control::Controller> controller, long stats_skip_steps);
+  /// Drives a constructed controller (shared: Python keeps a handle on it). `stats_skip_steps`
+  /// leading steps are left out of the NRMSE (filters charging after reset).
+  AdaptiveAgent(std::shared_ptr<control::Controller> controller, long stats_skip_steps);
 
+  /// Restarts the controller (Controller::reset: weights and learning kept) and the statistics.
   void reset(std::uint64_t seed) override;
   MotorCommand step(const SensorFrame& frame) override;
   AgentReport report() const override { return report_; }
@@ -48,11 +49,12 @@ class AdaptiveAgent final : public Agent {
 
   const control::Controller& controller() const { return *controller_; }
   control::Controller& controller() { return *controller_; }
+  const std::shared_ptr<control::Controller>& shared_controller() const { return controller_; }
 
  private:
   nlohmann::json faults_json() const;
 
-  std::unique_ptr<control::Controller> controller_;
+  std::shared_ptr<control::Controller> controller_;
   long skip_steps_;
   long steps_ = 0;
   AgentReport report_;
@@ -61,8 +63,11 @@ class AdaptiveAgent final : public Agent {
   std::array<long, kLegCount> elevation_events_{};
   std::array<bool, kLegCount> was_searching_{};
   std::array<bool, kLegCount> was_elevating_{};
-  double bj_max_deg_ = -1e9;
-  double bj_min_deg_ = 1e9;
+  /// Start values of the BJ extremes: any measured angle replaces them.
+  static constexpr double kNoBjMaxDeg = -1e9;
+  static constexpr double kNoBjMinDeg = 1e9;
+  double bj_max_deg_ = kNoBjMaxDeg;
+  double bj_min_deg_ = kNoBjMinDeg;
 };
 
 /// The ablation a controller runs, as a name: "full", "pure_cpg", "no_reflexes", "no_backbone",

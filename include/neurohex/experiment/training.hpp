@@ -16,6 +16,7 @@
 ///   later gaits push earlier outputs toward zero.
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -45,7 +46,7 @@ struct TrainConfig {
   sim::WorldParams world;  ///< flat ground
   control::ControllerParams controller;
 
-  void validate(const std::string& where) const;
+  void validate(std::string_view where) const;
 };
 
 /// What training produced.
