@@ -6,5 +6,4 @@ add_library(neurohex_core
   config.cpp
   yaml_keys.cpp
   folder_lock.cpp)
-target_include_directories(neurohex_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(neurohex_core PUBLIC fmt::fmt yaml-cpp)

@@ -9,12 +9,15 @@ neurohex_add_test(test_limits
   SOURCES test_limits.cpp
   LIBS neurohex_experiment nlohmann_json::nlohmann_json)
 add_dependencies(test_limits neurohex)
-neurohex_add_test(test_reproduce
-  SOURCES test_reproduce.cpp
-  LIBS neurohex_experiment nlohmann_json::nlohmann_json)
-add_dependencies(test_reproduce neurohex)
 # 10⁵ control steps per terrain, each terrain its own CTest test (label soak).
 add_executable(test_terrain_soak test_terrain_soak.cpp)
 target_link_libraries(test_terrain_soak PRIVATE neurohex_experiment GTest::gtest GTest::gtest_main)
 gtest_discover_tests(test_terrain_soak DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS soak
+                     ENVIRONMENT "TMPDIR=${NEUROHEX_TEST_TMPDIR}")
+# Golden summaries: a fixed set of short runs, a train, an fm eval and a coarse limits search
+# must give the results stored in tests/golden/ (scripts/golden; `--update` regenerates them).
+add_test(NAME test_golden
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/golden --cli $<TARGET_FILE:neurohex>
+                 --data ${NEUROHEX_DATA_DIR})
+set_tests_properties(test_golden PROPERTIES LABELS golden TIMEOUT 600
                      ENVIRONMENT "TMPDIR=${NEUROHEX_TEST_TMPDIR}")
