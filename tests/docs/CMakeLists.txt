@@ -1,0 +1,4 @@
+# The user docs stand alone: no reference outside the repository, no link to a missing file,
+# every model.md §x.y exists (scripts/docs-check).
+add_test(NAME docs_check COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/docs-check
+         ${CMAKE_SOURCE_DIR})
