@@ -3,6 +3,10 @@ foreach(layer reservoir cpg sim render control experiment sweep)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench_${layer}.cpp" AND TARGET neurohex_${layer})
     add_executable(bench_${layer} bench_${layer}.cpp)
     target_link_libraries(bench_${layer} PRIVATE neurohex_${layer} benchmark::benchmark)
+    # Every benchmark runs once, briefly, in CTest, so none can rot (the numbers are not
+    # checked here; run the binary alone for them).
+    add_test(NAME bench_${layer}_runs COMMAND bench_${layer} --benchmark_min_time=0.001)
+    set_tests_properties(bench_${layer}_runs PROPERTIES LABELS bench TIMEOUT 300)
   endif()
 endforeach()
 if(TARGET bench_sim)

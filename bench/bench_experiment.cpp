@@ -1,4 +1,4 @@
-// The whole closed loop as `neurohex run` does it (World + CPG agent + metrics + success judge +
+// The whole closed loop as `neurohex run --ablation pure_cpg` does it (World + CPG agent + metrics + success judge +
 // contact agreement + CSV row), 270 control steps (10 s simulated) per iteration, per terrain.
 // Counter "rtf" = simulated seconds per CPU second.
 #include <benchmark/benchmark.h>
@@ -15,6 +15,7 @@ void BM_RunScenario(benchmark::State& state) {
   experiment::RunConfig c;
   c.scenario = static_cast<sim::TerrainKind>(state.range(0));
   c.steps = kSteps;
+  c.agent.ablation.adaptation = false;  // the pure CPG agent: needs no trained weights
   for (auto _ : state) {
     const experiment::RunResult r = experiment::run_scenario(c);
     benchmark::DoNotOptimize(r.metrics.distance_m);

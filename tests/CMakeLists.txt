@@ -19,7 +19,7 @@ function(neurohex_add_test name)
 endfunction()
 
 foreach(layer core reservoir cpg sim render control experiment sweep integration fuzz_regressions
-        bad_inputs docs)
+        bad_inputs docs cli)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt")
     add_subdirectory(${layer})
   endif()

@@ -19,6 +19,7 @@
 #include "neurohex/core/error.hpp"
 #include "neurohex/core/series_io.hpp"
 #include "neurohex/core/validate.hpp"
+#include "neurohex/experiment/run_config.hpp"
 #include "neurohex/reservoir/evaluate.hpp"
 #include "neurohex/reservoir/model_file.hpp"
 
@@ -32,7 +33,7 @@ struct EvalOptions {
   std::string target;
   double train_fraction = 0.8;
   int seeds = 1;
-  std::uint64_t seed = 1;
+  long long seed = 1;
   std::string config;
   std::string save;
   bool json = false;
@@ -46,9 +47,39 @@ struct PredictOptions {
 
 constexpr int kMaxSeeds = 100000;
 
+/// True when the file is the old layout of fm eval --config: EsnParams at the top.
+bool is_bare_esn_layout(const YAML::Node& root) {
+  if (!root.IsMap()) return false;
+  EsnParams probe;
+  bool bare = false;
+  auto check = [&root, &bare](std::string_view key, auto&) {
+    if (root[std::string(key)]) bare = true;
+  };
+  probe.visit_fields(check);
+  return bare;
+}
+
+/// The reservoir of `--config FILE`: the run config's agent.forward_model.esn (the robot's
+/// forward model and its defaults). The old layout (EsnParams at the top, on the library's
+/// defaults) still works, with a note naming the section that replaces it. Without a file:
+/// the library's defaults (reservoir/params.hpp, the paper's Table I).
 EsnParams load_config(const std::string& path) {
   EsnParams params;
-  if (!path.empty()) load_params(load_yaml_file(path), path, params);
+  if (!path.empty()) {
+    const YAML::Node root = load_yaml_file(path);
+    if (is_bare_esn_layout(root)) {
+      fmt::print(stderr,
+                 "note: {}: reservoir/ip/rls/readout at the top is the old layout of fm eval "
+                 "--config; the run config's section is agent.forward_model.esn (which starts "
+                 "from the robot's forward model, leak 0.3)\n",
+                 path);
+      load_params(root, path, params);
+    } else {
+      experiment::RunConfig run;
+      experiment::load_run_config(path, run);
+      params = run.agent.forward_model.esn;
+    }
+  }
   params.validate(path.empty() ? "defaults" : path);
   return params;
 }
@@ -75,7 +106,7 @@ void run_eval(const EvalOptions& o) {
   std::vector<double> scores;
   double total_us = 0.0;
   for (int i = 0; i < o.seeds; ++i) {
-    const std::uint64_t seed = o.seed + static_cast<std::uint64_t>(i);
+    const auto seed = static_cast<std::uint64_t>(o.seed) + static_cast<std::uint64_t>(i);
     std::optional<reservoir::Esn> model;
     const auto r = reservoir::evaluate_split(params, seed, input, target, o.train_fraction,
                                              i == 0 && !o.save.empty() ? &model : nullptr);
@@ -133,8 +164,12 @@ void add_eval(CLI::App& fm) {
   sub->add_option("--train-fraction", o->train_fraction, "Share used for training, in (0, 1)")
       ->capture_default_str();
   sub->add_option("--seeds", o->seeds, "Number of seeds S, S+1, ..., S+K-1")->capture_default_str();
-  sub->add_option("--seed", o->seed, "First seed")->capture_default_str();
-  sub->add_option("--config", o->config, "YAML file with reservoir/ip/rls/readout parameters");
+  sub->add_option("--seed", o->seed, "First seed, ≥ 0")
+      ->check(CLI::Range(0LL, 9'000'000'000'000'000'000LL))
+      ->capture_default_str();
+  sub->add_option("--config", o->config,
+                  "run config (YAML, as for run): its agent.forward_model.esn section (the old "
+                  "layout, reservoir/ip/rls/readout at the top, still works)");
   sub->add_option("--save", o->save, "Write the trained model of the first seed (JSON)");
   sub->add_flag("--json", o->json, "Print one JSON object");
   sub->callback([o] {

@@ -12,9 +12,13 @@
 #include "neurohex/core/error.hpp"
 #include "neurohex/core/validate.hpp"
 #include "neurohex/cpg/gait_analysis.hpp"
+#include "neurohex/experiment/run_config.hpp"
 
 namespace neurohex::cli {
 namespace {
+
+/// Longest run: 10⁶ steps ≈ 10 h of walking (a CSV of ≈ 0.3 GB).
+constexpr long long kMaxGaitSteps = 1'000'000;
 
 struct GaitOptions {
   std::string gait;
@@ -42,17 +46,23 @@ double resolve_mi(const GaitOptions& o) {
   return cpg::gait_mi(cpg::parse_gait(o.gait));
 }
 
+/// The CPG the runs use: the run config's `agent.cpg` (its defaults are the robot's CPG,
+/// control::robot_cpg_params()). A file with the old top-level `cpg:` section is refused with
+/// the key that replaces it; every other key is checked as by `neurohex run`.
 cpg::CpgParams load_cpg_params(const std::string& config) {
-  cpg::CpgParams params;
+  experiment::RunConfig run;
   if (!config.empty()) {
     const YAML::Node root = load_yaml_file(config);
-    if (!root.IsMap()) {
-      throw InputError(config + ": must be a mapping of key: value with a 'cpg' section");
+    if (root.IsMap() && root["cpg"]) {
+      throw InputError(config +
+                       ": 'cpg' at the top is the old layout of gait --config; --config is the "
+                       "run config now, whose CPG section is agent.cpg (write 'agent: {cpg: "
+                       "...}')");
     }
-    load_params(root["cpg"], config + ": cpg", params);
+    experiment::load_run_config(config, run);
   }
-  params.validate("cpg");
-  return params;
+  run.agent.cpg.validate(config.empty() ? "agent.cpg" : config + ".agent.cpg");
+  return run.agent.cpg;
 }
 
 std::string csv_header() {
@@ -109,7 +119,8 @@ void print_text(double mi, const cpg::GaitMetrics& m) {
 
 void run_gait(const GaitOptions& o) {
   const double mi = resolve_mi(o);
-  require_at_least("gait", "--steps", o.steps, 1);
+  require_in("gait", "--steps", static_cast<double>(o.steps), 1.0,
+             static_cast<double>(kMaxGaitSteps));
   if (!o.csv.empty()) require_writable(o.csv);
   const cpg::CpgParams params = load_cpg_params(o.config);
   cpg::Cpg cpg(params, mi);
@@ -125,6 +136,13 @@ void run_gait(const GaitOptions& o) {
   }
   if (!o.csv.empty()) write_file_atomically(o.csv, csv);
   const cpg::GaitMetrics m = recorder.metrics();
+  if (m.period_steps <= 0.0 && o.csv.empty()) {
+    throw InputError(fmt::format(
+        "gait: --steps {}: too few steps to measure the gait at MI {:.4f} (the first {} steps "
+        "settle, and at least two oscillator cycles must follow; the default {} is enough for "
+        "every MI)",
+        o.steps, mi, settle, GaitOptions{}.steps));
+  }
   if (o.json) {
     fmt::print("{}\n", to_json(o, mi, settle, m).dump(2));
   } else {
@@ -142,12 +160,15 @@ const Registration reg{[](CLI::App& app) {
       sub->add_option("--mi", options->mi, "Modulatory input MI in [0, 0.5] instead of a preset");
   gait->excludes(mi);
   mi->excludes(gait);
-  sub->add_option("--steps", options->steps,
-                  "Control steps to run (1/27 s each); the first min(300, N/2) are not analysed")
+  sub->add_option(
+         "--steps", options->steps,
+         "Control steps to run (1/27 s each), 1…1000000; the first min(300, N/2) are not analysed")
       ->capture_default_str();
   sub->add_option("--csv", options->csv,
                   "Write one row per step: step, o1, o2, 19 joint targets (rad), 6 stance flags");
-  sub->add_option("--config", options->config, "YAML file whose 'cpg' section sets CpgParams");
+  sub->add_option("--config", options->config,
+                  "run config (YAML, as for run): its agent.cpg section, on top of the robot's "
+                  "CPG that runs use");
   sub->add_flag("--json", options->json, "Print the metrics as one JSON object");
   sub->callback([options] { run_gait(*options); });
 }};

@@ -21,21 +21,20 @@ namespace {
 struct LimitsArgs {
   std::string scenario;
   std::string weights;
-  int seeds = 3;
-  std::string ablation = "pure_cpg";
+  std::string config;
+  experiment::LimitsConfig defaults;  ///< seeds and threads bind to its fields
+  std::string ablation = std::string(experiment::ablation_kind_name(defaults.ablation));
   bool json = false;
   std::optional<double> min, max, resolution;
-  int threads = 2;
 };
 
 experiment::LimitsConfig build(const LimitsArgs& a) {
-  experiment::LimitsConfig c;
+  experiment::LimitsConfig c = a.defaults;
+  if (!a.config.empty()) experiment::load_run_config(a.config, c.base);
   if (a.scenario != "gap" && a.scenario != "obstacle")
     throw InputError(fmt::format("--scenario {}: valid: gap, obstacle", a.scenario));
   c.base.scenario = sim::parse_terrain(a.scenario);
-  c.base.weights = a.weights;
-  c.seeds = a.seeds;
-  c.threads = a.threads;
+  if (!a.weights.empty()) c.base.weights = a.weights;
   c.ablation = experiment::parse_ablation(a.ablation, "--ablation");
   c.search = experiment::LimitsConfig::defaults_for(c.base.scenario);
   if (a.min) c.search.lo = *a.min;
@@ -46,7 +45,7 @@ experiment::LimitsConfig build(const LimitsArgs& a) {
   } catch (const InputError& e) {
     throw InputError(fmt::format("--min/--max/--resolution: {}", e.what()));
   }
-  c.validate("limits");
+  c.validate(a.config.empty() ? "limits" : a.config);
   return c;
 }
 
@@ -75,15 +74,22 @@ Registration reg{[](CLI::App& app) {
       "limits", "Widest gap / highest obstacle passed on all seeds (full system vs an ablation)");
   sub->add_option("--scenario", a->scenario, "gap | obstacle")->required();
   sub->add_option("--weights", a->weights, "trained forward models (from 'neurohex train')");
-  sub->add_option("--seeds", a->seeds, "seeds 1…K that must all succeed (default 3)")
-      ->check(CLI::Range(1, 1000));
-  sub->add_option("--ablation", a->ablation,
-                  "full | pure_cpg (default) | no_reflexes | no_backbone | template");
+  sub->add_option("--config", a->config,
+                  "run config (YAML, as for run): its world and agent sections (and weights)");
+  sub->add_option("--seeds", a->defaults.seeds, "seeds 1…K that must all succeed")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  sub->add_option(
+         "--ablation", a->ablation,
+         "the ablation searched next to the full system: " + control::ablation_preset_list())
+      ->capture_default_str();
   sub->add_flag("--json", a->json, "print the result as JSON");
   sub->add_option("--min", a->min, "easiest size in m (default: gap 0, obstacle 0.01)");
   sub->add_option("--max", a->max, "hardest size in m (default: gap 0.35, obstacle 0.30)");
   sub->add_option("--resolution", a->resolution, "search step in m (default 0.005)");
-  sub->add_option("--threads", a->threads, "runs at once (default 2)")->check(CLI::Range(1, 64));
+  sub->add_option("--threads", a->defaults.threads, "runs at once")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
   sub->callback([a] { run(*a); });
 }};
 

@@ -18,10 +18,12 @@
 #include <vector>
 
 #include "command.hpp"
+#include "neurohex/control/ablation.hpp"
 #include "neurohex/core/atomic_file.hpp"
 #include "neurohex/core/error.hpp"
 #include "neurohex/experiment/recorder.hpp"
 #include "neurohex/experiment/run_config.hpp"
+#include "neurohex/experiment/run_folder.hpp"
 #include "neurohex/experiment/runner.hpp"
 #include "neurohex/experiment/weights_sensor_check.hpp"
 #include "neurohex/render/video_writer.hpp"
@@ -38,9 +40,11 @@ struct RunOptionsCli {
   bool no_adaptation = false;
   bool learn = false;
   std::string weights;
+  std::vector<std::string> ablation;
   std::vector<std::string> ablate;
   std::string forward_model;
   std::string out;
+  bool overwrite = false;
   std::string video;
   std::string view = "three_quarter";
   std::vector<std::string> snapshots;
@@ -50,79 +54,75 @@ struct RunOptionsCli {
   std::optional<int> stairs_steps;
 };
 
-// An option and the config key it sets (to name the option in range errors).
-struct SizeOption {
-  const char* option;
-  const char* key;
-};
-constexpr SizeOption kSizeOptions[] = {
-    {"--gap-width", "gap_width_m"},       {"--obstacle-height", "obstacle_height_m"},
-    {"--stairs-steps", "stairs_steps"},   {"--stairs-rise", "stairs_rise_m"},
-    {"--stairs-tread", "stairs_tread_m"}, {"--relief", "uneven_relief_m"}};
+/// Validates the terrain sizes alone, so that an error names where the size came from.
+void validate_terrain(const experiment::RunConfig& c, const std::string& where) {
+  sim::TerrainParams t = c.world.terrain;
+  t.kind = c.scenario;
+  t.validate(where + ".world.terrain");
+}
 
-experiment::RunConfig build_config(const RunOptionsCli& o) {
-  experiment::RunConfig c;
-  if (!o.config.empty()) experiment::load_run_config(o.config, c);
-  if (!o.scenario.empty()) c.scenario = sim::parse_terrain(o.scenario);
-  if (!o.gait.empty()) c.gait = o.gait;
-  if (o.steps) c.steps = *o.steps;
-  if (o.seed) c.seed = *o.seed;
-  if (o.no_adaptation) c.agent.ablation.adaptation = false;
-  if (o.learn) c.learn_online = true;
-  if (!o.weights.empty()) c.weights = o.weights;
+/// Sets one terrain size from its option; a bad value is reported under the option's name.
+template <class T, class Set>
+void apply_size(experiment::RunConfig& c, const std::optional<T>& value, const char* option,
+                Set set) {
+  if (!value) return;
+  set(c.world.terrain, *value);
+  validate_terrain(c, fmt::format("{}: run", option));
+}
+
+void apply_terrain_options(const RunOptionsCli& o, experiment::RunConfig& c) {
+  using T = sim::TerrainParams;
+  apply_size(c, o.gap_width, "--gap-width", [](T& t, double v) { t.gap_width_m = v; });
+  apply_size(c, o.obstacle_height, "--obstacle-height",
+             [](T& t, double v) { t.obstacle_height_m = v; });
+  apply_size(c, o.stairs_steps, "--stairs-steps", [](T& t, int v) { t.stairs_steps = v; });
+  apply_size(c, o.stairs_rise, "--stairs-rise", [](T& t, double v) { t.stairs_rise_m = v; });
+  apply_size(c, o.stairs_tread, "--stairs-tread", [](T& t, double v) { t.stairs_tread_m = v; });
+  apply_size(c, o.relief, "--relief", [](T& t, double v) { t.uneven_relief_m = v; });
+}
+
+/// --ablation NAME and its older spellings (--no-adaptation, --ablate, --forward-model).
+void apply_ablation_options(const RunOptionsCli& o, experiment::RunConfig& c) {
+  using control::AblationPreset;
+  for (const auto& name : o.ablation)
+    control::apply(control::parse_ablation_preset(name, "--ablation"), c.agent);
+  if (o.no_adaptation) control::apply(AblationPreset::PureCpg, c.agent);
   for (const auto& a : o.ablate) {
     if (a == "reflexes") {
-      c.agent.ablation.reflexes = false;
+      control::apply(AblationPreset::NoReflexes, c.agent);
     } else if (a == "backbone") {
-      c.agent.ablation.backbone = false;
+      control::apply(AblationPreset::NoBackbone, c.agent);
     } else {
       throw InputError(fmt::format(
-          "--ablate {}: unknown ablation; valid: reflexes, backbone (and --no-adaptation for the "
-          "pure CPG, --forward-model template for the trivial predictor)",
-          a));
+          "--ablate {}: unknown ablation; valid: reflexes, backbone (or --ablation NAME with "
+          "NAME one of {})",
+          a, control::ablation_preset_list()));
     }
   }
   if (o.forward_model == "template") {
-    c.agent.forward_model.predictor = control::Predictor::Template;
+    control::apply(AblationPreset::Template, c.agent);
   } else if (o.forward_model == "reservoir") {
     c.agent.forward_model.predictor = control::Predictor::Reservoir;
   } else if (!o.forward_model.empty()) {
     throw InputError(
         fmt::format("--forward-model {}: valid: reservoir, template", o.forward_model));
   }
-  sim::TerrainParams& t = c.world.terrain;
-  if (o.gap_width) t.gap_width_m = *o.gap_width;
-  if (o.obstacle_height) t.obstacle_height_m = *o.obstacle_height;
-  if (o.stairs_steps) t.stairs_steps = *o.stairs_steps;
-  if (o.stairs_rise) t.stairs_rise_m = *o.stairs_rise;
-  if (o.stairs_tread) t.stairs_tread_m = *o.stairs_tread;
-  if (o.relief) t.uneven_relief_m = *o.relief;
-  try {
-    c.validate(o.config.empty() ? "run" : o.config);
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    for (const auto& s : kSizeOptions) {
-      if (what.find(s.key) != std::string::npos)
-        throw InputError(fmt::format("{}: {}", s.option, what));
-    }
-    throw;
-  }
+}
+
+experiment::RunConfig build_config(const RunOptionsCli& o) {
+  experiment::RunConfig c;
+  if (!o.config.empty()) experiment::load_run_config(o.config, c);
+  if (!o.scenario.empty()) c.scenario = sim::parse_terrain(o.scenario);
+  validate_terrain(c, o.config.empty() ? "run" : o.config);
+  if (!o.gait.empty()) c.gait = o.gait;
+  if (o.steps) c.steps = *o.steps;
+  if (o.seed) c.seed = *o.seed;
+  if (o.learn) c.learn_online = true;
+  if (!o.weights.empty()) c.weights = o.weights;
+  apply_ablation_options(o, c);
+  apply_terrain_options(o, c);
+  c.validate(o.config.empty() ? "run" : o.config);
   return c;
-}
-
-std::filesystem::path output_dir(const RunOptionsCli& o, const experiment::RunConfig& c) {
-  if (!o.out.empty()) return o.out;
-  return fmt::format("runs/{}-{}-seed{}", sim::terrain_name(c.scenario),
-                     cpg::gait_name(c.resolved_gait()), c.seed);
-}
-
-void prepare_output(const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec)
-    throw InputError(
-        fmt::format("--out {}: cannot create the folder: {}", dir.string(), ec.message()));
-  require_writable(dir / "summary.json");
 }
 
 void print_human(const experiment::RunResult& r, const std::filesystem::path& dir) {
@@ -143,8 +143,10 @@ void print_human(const experiment::RunResult& r, const std::filesystem::path& di
 
 void run(const RunOptionsCli& o) {
   const experiment::RunConfig config = build_config(o);
-  const std::filesystem::path dir = output_dir(o, config);
-  prepare_output(dir);
+  experiment::RunFolder folder(
+      o.out.empty() ? experiment::default_run_folder(config) : std::filesystem::path(o.out), config,
+      o.overwrite);
+  const std::filesystem::path& dir = folder.path();
   std::vector<experiment::SnapshotRequest> snaps;
   for (const auto& s : o.snapshots) {
     snaps.push_back(experiment::parse_snapshot(s));
@@ -175,6 +177,7 @@ void run(const RunOptionsCli& o) {
   experiment::warn_on_weights_sensor_mismatch(config.weights, config.world.sensors);
   const experiment::RunResult result = experiment::run_scenario(config, options);
   experiment::write_run_outputs(dir, config, result);
+  folder.keep();
   if (o.json) {
     std::cout << result.summary.dump(2) << "\n";
   } else {
@@ -189,23 +192,33 @@ Registration reg{[](CLI::App& app) {
       app.add_subcommand("run", "Run one scenario (flat, gap, obstacle, stairs, uneven) in MuJoCo");
   sub->add_option("--scenario", o->scenario,
                   "flat | gap | obstacle | stairs | uneven (default: flat, or the config's)");
-  sub->add_option("--gait", o->gait,
-                  "wave | tetrapod | caterpillar | tripod (default: the scenario's SPEC gait)");
+  sub->add_option(
+      "--gait", o->gait,
+      "wave | tetrapod | caterpillar | tripod (default: the scenario's, docs/model.md §6)");
   sub->add_option("--steps", o->steps, "control steps (default: the scenario's time limit)")
       ->check(CLI::Range(1LL, 10'000'000LL));
   sub->add_option("--seed", o->seed, "run seed: start pose, sensor noise, height field")
       ->check(CLI::Range(0LL, 9'000'000'000'000'000'000LL));
   sub->add_option("--config", o->config, "YAML config (see configs/run.yaml)");
   sub->add_option("--weights", o->weights, "trained forward models (from 'neurohex train')");
-  sub->add_flag("--no-adaptation", o->no_adaptation,
-                "pure CPG: every reflex and the backbone control off (SPEC §7 a)");
+  sub->add_option("--ablation", o->ablation,
+                  "switch parts off by name (repeatable): " + control::ablation_preset_list() +
+                      " (docs/model.md §7)");
+  sub->add_flag("--no-adaptation", o->no_adaptation, "= --ablation pure_cpg");
   sub->add_flag("--learn", o->learn,
                 "forward models learn online during the run (fresh reservoirs from --seed, or on "
                 "from --weights)");
-  sub->add_option("--ablate", o->ablate, "switch off: reflexes | backbone (repeatable)");
+  sub->add_option("--ablate", o->ablate,
+                  "reflexes | backbone (repeatable): = --ablation no_reflexes | no_backbone");
   sub->add_option("--forward-model", o->forward_model,
-                  "reservoir (default) | template (the CPG's stance flag with a fixed lag)");
-  sub->add_option("--out", o->out, "output folder (default: runs/<scenario>-<gait>-seed<seed>)");
+                  "reservoir (default) | template (the CPG's stance flag with a fixed lag; = "
+                  "--ablation template)");
+  sub->add_option(
+      "--out", o->out,
+      "output folder (default: runs/<scenario>-<gait>-<ablation>[-learn]-seed<S>[-<hash "
+      "of other changes>])");
+  sub->add_flag("--overwrite", o->overwrite,
+                "empty the output folder first when it holds another run (default: refuse)");
   sub->add_option("--video", o->video, "render an MP4 video (needs ffmpeg)");
   sub->add_option("--snapshot", o->snapshots, "save the frame of STEP as PNG: STEP:FILE.png")
       ->take_all();

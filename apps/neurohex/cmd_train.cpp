@@ -17,35 +17,24 @@ namespace {
 
 struct TrainArgs {
   std::string out;
-  long steps_per_gait = 2500;
-  long eval_steps = 500;
-  long transition_steps = 500;
-  std::string protocol = "gated";
-  long long seed = 1;
-  std::string config;
+  experiment::TrainConfig config;  ///< the options bind to its fields: the library's defaults
+  std::string protocol = std::string(enum_text(experiment::TrainConfig{}.protocol));
+  std::string config_file;
   bool json = false;
-  bool walk_on = false;
+  bool walk_on = !experiment::TrainConfig{}.restart_each_gait;
 };
 
 experiment::TrainConfig build(const TrainArgs& a) {
-  experiment::TrainConfig c;
-  if (!a.config.empty()) {
+  experiment::TrainConfig c = a.config;
+  if (!a.config_file.empty()) {
     experiment::RunConfig run;  // the same config file as `neurohex run`: world and agent
-    experiment::load_run_config(a.config, run);
+    experiment::load_run_config(a.config_file, run);
     c.world = run.world;
     c.controller = run.agent;
   }
-  if (a.protocol == "paper") {
-    c.protocol = experiment::TrainProtocol::Paper;
-  } else if (a.protocol != "gated") {
-    throw InputError(fmt::format("--protocol {}: valid: gated, paper", a.protocol));
-  }
-  c.steps_per_gait = a.steps_per_gait;
-  c.eval_steps = a.eval_steps;
-  c.transition_steps = a.transition_steps;
-  c.seed = a.seed;
+  c.protocol = parse_enum_option<experiment::TrainProtocol>("--protocol", a.protocol);
   c.restart_each_gait = !a.walk_on;
-  c.validate(a.config.empty() ? "train" : a.config);
+  c.validate(a.config_file.empty() ? "train" : a.config_file);
   return c;
 }
 
@@ -78,17 +67,25 @@ Registration reg{[](CLI::App& app) {
   auto* sub = app.add_subcommand(
       "train", "Learn the six forward models walking flat ground (wave, tetrapod, caterpillar)");
   sub->add_option("--out", a->out, "weights file to write (JSON; atomically)")->required();
-  sub->add_option("--steps-per-gait", a->steps_per_gait, "learning steps per gait (SPEC: 2500)")
-      ->check(CLI::Range(1L, 10'000'000L));
-  sub->add_option("--eval-steps", a->eval_steps, "steps per gait to measure the NRMSE")
-      ->check(CLI::Range(1L, 10'000'000L));
-  sub->add_option("--transition-steps", a->transition_steps,
+  sub->add_option("--steps-per-gait", a->config.steps_per_gait,
+                  "learning steps per gait (the paper's protocol: 2500)")
+      ->check(CLI::Range(1L, 10'000'000L))
+      ->capture_default_str();
+  sub->add_option("--eval-steps", a->config.eval_steps, "steps per gait to measure the NRMSE")
+      ->check(CLI::Range(1L, 10'000'000L))
+      ->capture_default_str();
+  sub->add_option("--transition-steps", a->config.transition_steps,
                   "steps walked after each gait change before learning or scoring")
-      ->check(CLI::Range(0L, 10'000'000L));
-  sub->add_option("--protocol", a->protocol, "gated (default) | paper (SPEC §3.4)");
-  sub->add_option("--seed", a->seed, "seed of the reservoirs and the world")
-      ->check(CLI::Range(0LL, 9'000'000'000'000'000'000LL));
-  sub->add_option("--config", a->config, "YAML config (world and agent sections, as for run)");
+      ->check(CLI::Range(0L, 10'000'000L))
+      ->capture_default_str();
+  sub->add_option("--protocol", a->protocol,
+                  "gated | paper (the paper's summed outputs, docs/model.md §3.4)")
+      ->capture_default_str();
+  sub->add_option("--seed", a->config.seed, "seed of the reservoirs and the world")
+      ->check(CLI::Range(0LL, 9'000'000'000'000'000'000LL))
+      ->capture_default_str();
+  sub->add_option("--config", a->config_file,
+                  "run config (YAML, as for run): its world and agent sections");
   sub->add_flag("--walk-on", a->walk_on,
                 "walk from one gait block into the next instead of starting each from rest");
   sub->add_flag("--json", a->json, "print the training log as JSON");

@@ -5,7 +5,11 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <string>
+#include <string_view>
 #include <vector>
+
+#include "neurohex/core/error.hpp"
 
 namespace neurohex::cli {
 
@@ -21,6 +25,27 @@ struct Registration {
     command_factories().push_back(std::move(factory));
   }
 };
+
+/// The name of an enum value (from the enum_names() every config enum has).
+template <class E>
+std::string_view enum_text(E value) {
+  for (const auto& [v, name] : enum_names(value)) {
+    if (v == value) return name;
+  }
+  return "?";
+}
+
+/// The enum value called `text`; InputError naming the option and the valid names otherwise.
+template <class E>
+E parse_enum_option(std::string_view option, std::string_view text) {
+  std::string valid;
+  for (const auto& [v, name] : enum_names(E{})) {
+    if (name == text) return v;
+    if (!valid.empty()) valid += ", ";
+    valid += name;
+  }
+  throw InputError(std::string(option) + " " + std::string(text) + ": valid: " + valid);
+}
 
 /// The exit code a sub-command reports (default 0).
 void set_exit_code(int code);

@@ -2,6 +2,7 @@ add_library(neurohex_experiment
   cpg_agent.cpp
   weights_sensor_check.cpp
   run_config.cpp
+  run_folder.cpp
   contact_agreement.cpp
   metrics.cpp
   series_log.cpp

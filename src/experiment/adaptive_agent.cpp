@@ -1,5 +1,7 @@
 #include "neurohex/experiment/adaptive_agent.hpp"
 
+#include "neurohex/control/ablation.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -22,15 +24,7 @@ double PredictionStats::nrmse() const {
 }
 
 std::string ablation_name(const control::ControllerParams& p) {
-  std::string name;
-  const auto add = [&name](const char* part) {
-    name += name.empty() ? part : std::string("+") + part;
-  };
-  if (!p.ablation.adaptation) add("pure_cpg");
-  if (p.ablation.adaptation && !p.ablation.reflexes) add("no_reflexes");
-  if (p.ablation.adaptation && !p.ablation.backbone) add("no_backbone");
-  if (p.forward_model.predictor == control::Predictor::Template) add("template");
-  return name.empty() ? "full" : name;
+  return control::ablation_label(p);
 }
 
 AdaptiveAgent::AdaptiveAgent(std::unique_ptr<control::Controller> controller, long stats_skip_steps)

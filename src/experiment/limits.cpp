@@ -19,14 +19,6 @@ namespace neurohex::experiment {
 
 namespace {
 
-constexpr std::array<std::pair<AblationKind, std::string_view>, 5> kAblationNames = {{
-    {AblationKind::Full, "full"},
-    {AblationKind::PureCpg, "pure_cpg"},
-    {AblationKind::NoReflexes, "no_reflexes"},
-    {AblationKind::NoBackbone, "no_backbone"},
-    {AblationKind::Template, "template"},
-}};
-
 constexpr double kMaxSizeM = 1.0;         // sim/terrain.hpp: gap width ≤ 1 m
 constexpr double kMinResolutionM = 1e-4;  // finer than the 0.1 mm the terrain is built with
 constexpr int kMaxSeeds = 1000;
@@ -132,41 +124,16 @@ LimitSearch search_limit(const LimitSearchParams& params, const LimitProbeFn& pr
   return out;
 }
 
-std::span<const std::pair<AblationKind, std::string_view>> enum_names(AblationKind) {
-  return kAblationNames;
-}
-
 AblationKind parse_ablation(std::string_view name, std::string_view option) {
-  for (const auto& [k, n] : kAblationNames)
-    if (n == name) return k;
-  throw InputError(fmt::format(
-      "{} {}: unknown ablation; valid: full, pure_cpg, no_reflexes, no_backbone, template", option,
-      name));
+  return control::parse_ablation_preset(name, option);
 }
 
 std::string_view ablation_kind_name(AblationKind kind) {
-  for (const auto& [k, n] : kAblationNames)
-    if (k == kind) return n;
-  return "?";
+  return control::ablation_preset_name(kind);
 }
 
 void apply_ablation(AblationKind kind, RunConfig& config) {
-  switch (kind) {
-    case AblationKind::Full:
-      break;
-    case AblationKind::PureCpg:
-      config.agent.ablation.adaptation = false;
-      break;
-    case AblationKind::NoReflexes:
-      config.agent.ablation.reflexes = false;
-      break;
-    case AblationKind::NoBackbone:
-      config.agent.ablation.backbone = false;
-      break;
-    case AblationKind::Template:
-      config.agent.forward_model.predictor = control::Predictor::Template;
-      break;
-  }
+  control::apply(kind, config.agent);
 }
 
 LimitSearchParams LimitsConfig::defaults_for(sim::TerrainKind scenario) {

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "neurohex/core/config.hpp"
 #include "neurohex/core/validate.hpp"
 
@@ -67,8 +69,50 @@ bool RunConfig::needs_weights() const {
          agent.forward_model.predictor == control::Predictor::Reservoir;
 }
 
+namespace {
+
+/// A relative path named in the config file `file` is relative to that file's folder. A file
+/// written before that rule may hold a path relative to the current folder: it is still found,
+/// with a warning.
+std::string resolve_from_file(const std::string& file, const std::string& key,
+                              const std::string& value) {
+  namespace fs = std::filesystem;
+  if (value.empty() || fs::path(value).is_absolute()) return value;
+  const fs::path beside = (fs::path(file).parent_path() / value).lexically_normal();
+  if (fs::exists(beside) || !fs::exists(value)) return beside.string();
+  fmt::print(stderr,
+             "warning: {}: {} '{}' is read relative to the current folder; paths in a config "
+             "file are relative to the file now (this one would be {})\n",
+             file, key, value, beside.string());
+  return value;
+}
+
+/// The BJ rest posture has one key, agent.cpg.joints.bj_normal; agent.gap.normal_command and
+/// agent.climb.rest_command follow it. A file that sets them to another value is refused with
+/// the key to use instead.
+void derive_bj_rest(const std::string& where, AgentConfig& agent) {
+  const double rest = agent.cpg.joints.bj_normal;
+  const auto check = [&](const char* key, double value, double default_value) {
+    if (value != rest && value != default_value) {
+      throw InputError(fmt::format(
+          "{}: agent.{} = {} differs from agent.cpg.joints.bj_normal = {}: the backbone's rest "
+          "posture has one key now, agent.cpg.joints.bj_normal; set it there and drop agent.{}",
+          where, key, value, rest, key));
+    }
+  };
+  const AgentConfig defaults;
+  check("gap.normal_command", agent.gap.normal_command, defaults.gap.normal_command);
+  check("climb.rest_command", agent.climb.rest_command, defaults.climb.rest_command);
+  agent.gap.normal_command = rest;
+  agent.climb.rest_command = rest;
+}
+
+}  // namespace
+
 void load_run_config(const std::string& path, RunConfig& config) {
   load_params(load_yaml_file(path), path, config);
+  config.weights = resolve_from_file(path, "weights", config.weights);
+  derive_bj_rest(path, config.agent);
 }
 
 std::string resolved_config_yaml(const RunConfig& config) {
@@ -76,6 +120,9 @@ std::string resolved_config_yaml(const RunConfig& config) {
   r.gait = std::string(cpg::gait_name(config.resolved_gait()));
   r.steps = config.resolved_steps();
   r.world.terrain.kind = config.scenario;
+  // Stored resolved, so that `--config DIR/config.yaml` repeats the run from any folder.
+  if (!r.weights.empty())
+    r.weights = std::filesystem::absolute(r.weights).lexically_normal().string();
   YAML::Emitter out;
   out << params_to_yaml(r);
   return std::string(out.c_str()) + "\n";

@@ -24,7 +24,7 @@ cases:
     about: no sub-command at all
     argv: []
     exit: 2
-    stderr: "neurohex: give a command: fm, gait, limits, reproduce, run, sweep, train"
+    stderr: "neurohex: give a command: config, fm, gait, limits, reproduce, run, sweep, train"
   - id: unknown-subcommand
     about: a sub-command that does not exist
     argv: [fly]
@@ -438,6 +438,12 @@ cases:
     argv: [fm, train]
     exit: 2
     stderr: "neurohex fm train: unknown command; valid: eval, predict"
+  - id: fm-eval-seed-negative
+    about: "fm eval --seed -1 (seeds are ≥ 0)"
+    argv: [fm, eval, --input, "{data}/InputData_4000.txt", --target, "{data}/TargetData_4000.txt",
+           --seed, "-1"]
+    exit: 2
+    stderr: "--seed"
   - id: fm-eval-input-missing
     about: "--input names no file"
     setup:
@@ -646,12 +652,36 @@ cases:
     exit: 2
     stderr: "c.yaml: must be a mapping"
   - id: gait-config-unknown-key
-    about: a cpg section with an unknown key
+    about: an agent.cpg section with an unknown key
     setup:
-      - {write: c.yaml, text: "cpg:\n  rhythm: 3\n"}
+      - {write: c.yaml, text: "agent:\n  cpg:\n    rhythm: 3\n"}
     argv: [gait, --gait, wave, --config, c.yaml]
     exit: 2
     stderr: "unknown key 'rhythm'"
+  - id: gait-config-old-layout
+    about: "the old top-level 'cpg:' of gait --config (now agent.cpg of the run config)"
+    setup:
+      - {write: c.yaml, text: "cpg:\n  oscillator:\n    w_cross: 0.3\n"}
+    argv: [gait, --gait, wave, --config, c.yaml]
+    exit: 2
+    stderr: "the run config now, whose CPG section is agent.cpg"
+  - id: gait-config-misspelt-section
+    about: "a misspelt section (agent.cgp) in gait --config"
+    setup:
+      - {write: c.yaml, text: "agent:\n  cgp:\n    oscillator: {}\n"}
+    argv: [gait, --gait, wave, --config, c.yaml]
+    exit: 2
+    stderr: "unknown key 'cgp'"
+  - id: gait-steps-huge
+    about: "--steps above 1000000"
+    argv: [gait, --gait, wave, --steps, "2000000"]
+    exit: 2
+    stderr: "--steps"
+  - id: gait-too-few-steps
+    about: "--steps too few to measure a period"
+    argv: [gait, --mi, "0.12", --steps, "100"]
+    exit: 2
+    stderr: "too few steps to measure the gait"
   - id: gait-csv-unwritable
     about: "--csv in a folder that does not exist"
     argv: [gait, --gait, wave, --steps, "10", --csv, nodir/g.csv]
@@ -863,3 +893,36 @@ cases:
     argv: [sweep, merge, sw, --out, file.txt/merged]
     exit: 2
     stderr: "--out file.txt/merged: cannot create the folder"
+
+  # ---- one vocabulary: ablations, config keys, run folders --------------------------------
+  - id: run-ablation-unknown
+    about: "--ablation with a name that does not exist"
+    argv: [run, --scenario, gap, --ablation, reflex, --steps, "2", --out, out]
+    exit: 2
+    stderr: "--ablation reflex: unknown ablation; valid: full, pure_cpg, no_reflexes"
+  - id: run-config-second-bj-rest-key
+    about: "agent.gap.normal_command set apart from the one BJ rest key agent.cpg.joints.bj_normal"
+    setup:
+      - {write: c.yaml, text: "agent:\n  gap:\n    normal_command: 0.2\n"}
+    argv: [run, --config, c.yaml, --ablation, pure_cpg, --steps, "2", --out, out]
+    exit: 2
+    stderr: "set it there and drop agent.gap.normal_command"
+  - id: run-out-holds-another-run
+    about: "--out a folder that holds another run's files"
+    setup:
+      - {neurohex: [run, --scenario, flat, --ablation, pure_cpg, --steps, "2", --out, out]}
+    argv: [run, --scenario, flat, --ablation, template, --steps, "2", --out, out]
+    exit: 2
+    stderr: "holds another run"
+  - id: limits-config-unknown-key
+    about: "limits --config with a misspelt section"
+    setup:
+      - {write: c.yaml, text: "agent:\n  cgp: {}\n"}
+    argv: [limits, --scenario, gap, --config, c.yaml]
+    exit: 2
+    stderr: "unknown key 'cgp'"
+  - id: config-no-action
+    about: "config without --defaults"
+    argv: [config]
+    exit: 2
+    stderr: "give --defaults"

@@ -25,6 +25,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "neurohex/control/ablation.hpp"
 #include "neurohex/experiment/run_config.hpp"
 
 namespace neurohex::experiment {
@@ -62,14 +63,12 @@ using LimitProbeFn = std::function<LimitProbe(double size_m)>;
 /// The search of the file comment over `probe` (each size is probed at most once).
 LimitSearch search_limit(const LimitSearchParams& params, const LimitProbeFn& probe);
 
-/// The ablations the limits (and reproduce) know, by name.
-enum class AblationKind { Full, PureCpg, NoReflexes, NoBackbone, Template };
-std::span<const std::pair<AblationKind, std::string_view>> enum_names(AblationKind);
-/// Parses a name ("full", "pure_cpg", "no_reflexes", "no_backbone", "template"); InputError
-/// naming `option` and the valid names otherwise.
+/// The ablations the limits (and reproduce) know: control/ablation.hpp's presets.
+using AblationKind = control::AblationPreset;
+/// Parses a preset name (control::parse_ablation_preset); InputError naming `option`.
 AblationKind parse_ablation(std::string_view name, std::string_view option);
 std::string_view ablation_kind_name(AblationKind kind);
-/// Switches the ablation on in `config` (on top of the full system).
+/// Switches the ablation on in `config` (on top of the full system): control::apply.
 void apply_ablation(AblationKind kind, RunConfig& config);
 
 /// Reference lengths of the paper's ratios.
