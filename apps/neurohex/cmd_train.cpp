@@ -1,6 +1,5 @@
 // neurohex train: learn the six forward models on flat ground (SPEC §3.4) and save them.
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <memory>
@@ -52,7 +51,7 @@ void print_table(const experiment::TrainResult& r) {
 void train(const TrainArgs& a) {
   const auto config = build(a);
   require_writable(a.out);
-  const auto result = experiment::train_forward_models(config, ::isatty(STDERR_FILENO) != 0);
+  const auto result = experiment::train_forward_models(config, true);
   experiment::write_training_outputs(a.out, config, result);
   if (a.json) {
     fmt::print("{}\n", result.log.dump(2));

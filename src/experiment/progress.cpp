@@ -10,6 +10,7 @@ namespace neurohex::experiment {
 
 namespace {
 constexpr int kBarWidth = 30;
+
 double seconds(std::chrono::steady_clock::duration d) {
   return std::chrono::duration<double>(d).count();
 }
@@ -20,14 +21,16 @@ bool stderr_is_terminal() {
 }
 
 ProgressBar::ProgressBar(std::string label, long total, bool enabled, double delay_s,
-                         double interval_s)
+                         double interval_s, double log_interval_s)
     : label_(std::move(label)),
       total_(std::max(1L, total)),
       enabled_(enabled),
       delay_s_(delay_s),
       interval_s_(interval_s),
       start_(std::chrono::steady_clock::now()),
-      last_(start_) {}
+      last_(start_),
+      log_interval_s_(log_interval_s),
+      terminal_(stderr_is_terminal()) {}
 
 ProgressBar::~ProgressBar() {
   finish();
@@ -36,6 +39,16 @@ ProgressBar::~ProgressBar() {
 void ProgressBar::update(long done) {
   if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();
+  if (!terminal_) {
+    if (seconds(now - last_) < log_interval_s_) return;
+    last_ = now;
+    const double f = std::clamp(static_cast<double>(done) / static_cast<double>(total_), 0.0, 1.0);
+    const double t = seconds(now - start_);
+    fmt::print(stderr, "{}: {:.0f}% {}/{} steps, {:.0f} s, ETA {:.0f} s\n", label_, 100 * f, done,
+               total_, t, f > 0 ? t * (1 - f) / f : 0.0);
+    std::fflush(stderr);
+    return;
+  }
   if (seconds(now - start_) < delay_s_ || (drawn_ && seconds(now - last_) < interval_s_)) return;
   last_ = now;
   drawn_ = true;

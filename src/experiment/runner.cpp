@@ -152,7 +152,7 @@ RunResult run_scenario(const RunConfig& config, Agent& agent, const RunOptions& 
   SeriesLog log(options.record_series ? steps : 0, agent.csv_header());
   ProgressBar bar(fmt::format("{} {}", sim::terrain_name(config.scenario),
                               cpg::gait_name(config.resolved_gait())),
-                  steps, options.progress && stderr_is_terminal());
+                  steps, options.progress);
   // Timing covers the control loop (not the model build and the settling in reset).
   auto t0 = std::chrono::steady_clock::now();
   std::clock_t cpu0 = std::clock();

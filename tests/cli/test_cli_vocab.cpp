@@ -8,12 +8,16 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <sstream>
 #include <string>
+
+#include <yaml-cpp/yaml.h>
 
 #include "../support/cli_test.hpp"
 #include "neurohex/control/ablation.hpp"
 #include "neurohex/core/error.hpp"
 #include "neurohex/experiment/limits.hpp"
+#include "neurohex/experiment/progress.hpp"
 #include "neurohex/experiment/run_config.hpp"
 #include "neurohex/experiment/run_folder.hpp"
 #include "neurohex/experiment/training.hpp"
@@ -42,9 +46,9 @@ nlohmann::json summary(const fs::path& dir) {
   return nlohmann::json::parse(slurp(dir / "summary.json"));
 }
 
-/// The default shown by `--help` for `option` (CLI11 prints it in brackets after the type).
+/// The default shown by `--help` for `option` (CLI11 prints `--option TYPE…=DEFAULT`).
 std::string help_default(const std::string& help, const std::string& option) {
-  const std::regex re(option + R"(\s[^\n]*?\[([^\]\s]+)\]\s*(\n|$))");
+  const std::regex re(option + R"(\s[^\n=]*=(\S+))");
   std::smatch m;
   if (!std::regex_search(help, m, re)) return "<none>";
   return m[1];
@@ -107,8 +111,15 @@ TEST(CliVocab, DefaultRunFolderNamesTheAblationLearningAndOtherChanges) {
                                std::regex("gap-caterpillar-pure_cpg-seed1-[0-9a-f]{8}"));
   EXPECT_EQ(hashed, 2);  // --steps 3 and --steps 3 --gap-width 0.2
   // Nothing but the named parts: the plain name.
-  ASSERT_EQ(nh("run --scenario gap --ablation pure_cpg", d).code, 1);
-  EXPECT_TRUE(fs::exists(d / "runs" / "gap-caterpillar-pure_cpg-seed1" / "summary.json"));
+  neurohex::experiment::RunConfig c;
+  c.scenario = neurohex::sim::TerrainKind::Gap;
+  neurohex::control::apply(neurohex::control::AblationPreset::PureCpg, c.agent);
+  EXPECT_EQ(neurohex::experiment::default_run_folder(c),
+            fs::path("runs/gap-caterpillar-pure_cpg-seed1"));
+  c.learn_online = true;
+  c.seed = 4;
+  EXPECT_EQ(neurohex::experiment::default_run_folder(c),
+            fs::path("runs/gap-caterpillar-pure_cpg-learn-seed4"));
 }
 
 TEST(CliVocab, AFolderOfAnotherRunIsRefusedOrEmptiedWithOverwrite) {
@@ -139,6 +150,7 @@ TEST(CliVocab, AnInputErrorLeavesNoRunFolder) {
 
 TEST(CliVocab, ASavedConfigRepeatsTheRunFromAnotherFolder) {
   const fs::path d = scratch();
+  fs::create_directories(d / "a");
   ASSERT_EQ(
       nh("train --steps-per-gait 1 --eval-steps 1 --transition-steps 0 --out w.json", d / "a").code,
       0);
@@ -275,6 +287,54 @@ TEST(CliVocab, ErrorsNameWhereTheValueCameFrom) {
   const CliResult lim = nh("limits --scenario gap --config l.yaml", d);
   EXPECT_EQ(lim.code, 2);
   EXPECT_NE(lim.err.find("unknown key 'cgp'"), std::string::npos) << lim.err;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CliVocab, ProgressOffATerminalIsAPlainLine) {
+  // Under CTest stderr is a file, as in a Slurm log: the bar becomes a line per interval.
+  ASSERT_FALSE(neurohex::experiment::stderr_is_terminal());
+  testing::internal::CaptureStderr();
+  {
+    neurohex::experiment::ProgressBar bar("gap caterpillar", 100, true, 0.0, 0.25, 0.0);
+    bar.update(50);
+  }
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("gap caterpillar: 50% 50/100 steps"), std::string::npos) << err;
+  EXPECT_EQ(err.find('\r'), std::string::npos) << err;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CliVocab, TheSweepSpecExampleUsesKeysThatExist) {
+  const fs::path d = neurohex::test::scratch_dir("test_cli_vocab", true);
+  std::ifstream in(std::string(NEUROHEX_SOURCE_DIR) + "/include/neurohex/sweep/spec.hpp");
+  std::string line, example;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    if (line.find("@endcode") != std::string::npos) break;
+    if (inside) example += line.substr(std::min<std::size_t>(line.size(), 4)) + "\n";
+    if (line.find("@code") != std::string::npos) inside = true;
+  }
+  const YAML::Node spec = YAML::Load(example);
+  ASSERT_TRUE(spec["parameters"].IsMap()) << example;
+  const CliResult defaults = nh("config --defaults", d);
+  ASSERT_EQ(defaults.code, 0) << defaults.err;
+  const YAML::Node config = YAML::Load(defaults.out);
+  for (const auto& p : spec["parameters"]) {
+    const std::string key = p.first.as<std::string>();
+    YAML::Node node = YAML::Clone(config);
+    std::stringstream parts(key);
+    std::string part;
+    while (std::getline(parts, part, '.')) {
+      ASSERT_TRUE(node.IsMap() && node[part]) << key << ": no key '" << part << "'";
+      node = node[part];
+    }
+  }
 }
 
 }  // namespace

@@ -10,10 +10,10 @@
 ///   gait: caterpillar                # optional (the scenario's default otherwise)
 ///   steps: 810                       # optional (the scenario's time limit otherwise)
 ///   config: base.yaml                # optional base config, relative to the sweep file
-///   args: [--no-adaptation]          # optional extra arguments for every `neurohex run`
-///   parameters:                      # dotted keys into the run's config file
-///     terrain.gap_width: [0.10, 0.15, 0.20]
-///     controller.integrator.search_threshold: {from: 0.3, to: 0.6, step: 0.1}
+///   args: [--ablation, pure_cpg]     # optional extra arguments for every `neurohex run`
+///   parameters:                      # dotted keys into the run config (configs/run.yaml)
+///     world.terrain.gap_width_m: [0.10, 0.15, 0.20]
+///     agent.integrator.search_threshold: {from: 0.3, to: 0.6, step: 0.1}
 ///   seeds: [1, 2, 3]                 # or {from: 1, count: 10}
 /// @endcode
 #include <yaml-cpp/yaml.h>
