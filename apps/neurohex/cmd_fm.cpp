@@ -3,9 +3,13 @@
 ///                    [--config FILE] [--save MODEL] [--json]
 ///   neurohex fm predict --model MODEL --input FILE [--out FILE]
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdint>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -92,11 +96,169 @@ double quantile(std::vector<double> v, double q) {
   return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
 
+/// Rows of numbers, one row per line (columns separated by spaces, tabs or commas).
+using Table = std::vector<std::vector<double>>;
+
+std::vector<std::string> split_fields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  for (const char ch : line + " ") {
+    if (ch == ' ' || ch == '\t' || ch == ',' || ch == '\r') {
+      if (!field.empty()) fields.push_back(field);
+      field.clear();
+    } else {
+      field += ch;
+    }
+  }
+  return fields;
+}
+
+/// Columns in the first non-empty line of `path` (1 when unreadable: read_series reports it).
+std::size_t column_count(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto fields = split_fields(line);
+    if (!fields.empty()) return fields.size();
+  }
+  return 1;
+}
+
+double parse_number(const std::string& path, std::size_t line_no, const std::string& text) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size() && std::isfinite(v)) return v;
+  } catch (const std::exception&) {
+  }
+  throw InputError(fmt::format("{}:{}: not a finite number: '{}'", path, line_no, text));
+}
+
+/// A file of one or more columns; every line must have the same number of columns.
+Table read_table(const std::string& path) {
+  if (column_count(path) == 1) {
+    Table t;
+    for (const double v : read_series(path)) t.push_back({v});
+    return t;
+  }
+  std::ifstream in(path);
+  Table t;
+  std::string line;
+  for (std::size_t n = 1; std::getline(in, line); ++n) {
+    const auto fields = split_fields(line);
+    if (fields.empty()) continue;
+    if (!t.empty() && fields.size() != t.front().size())
+      throw InputError(fmt::format("{}:{}: {} columns, but the first line has {}", path, n,
+                                   fields.size(), t.front().size()));
+    std::vector<double> row;
+    for (const auto& f : fields) row.push_back(parse_number(path, n, f));
+    t.push_back(std::move(row));
+  }
+  if (t.empty()) throw InputError(path + ": no numbers");
+  return t;
+}
+
+std::vector<double> column(const Table& t, std::size_t j) {
+  std::vector<double> c;
+  for (const auto& row : t) c.push_back(row[j]);
+  return c;
+}
+
+struct ColumnsResult {
+  std::vector<double> nrmse;  ///< per target column, held out
+  double us_per_step = 0.0;
+};
+
+/// The protocol of evaluate_split for K input and M target columns: one network with K inputs
+/// and M outputs (gated: output j learns target column j), trained online, frozen, scored.
+ColumnsResult evaluate_columns(const EsnParams& params, std::uint64_t seed, const Table& u,
+                               const Table& d, double train_fraction,
+                               std::optional<reservoir::Esn>* model) {
+  const std::size_t n = reservoir::train_length(u.size(), train_fraction);
+  const auto outputs = static_cast<int>(d.front().size());
+  reservoir::Esn esn(params, static_cast<int>(u.front().size()), outputs, seed);
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t t = 0; t < n; ++t) {
+    esn.step(u[t]);
+    for (int j = 0; j < outputs; ++j) esn.train(j, d[t][static_cast<std::size_t>(j)]);
+  }
+  const double us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() /
+      static_cast<double>(n);
+  esn.set_learning(false);
+  Table predicted(static_cast<std::size_t>(outputs));
+  for (std::size_t t = n; t < u.size(); ++t) {
+    esn.step(u[t]);
+    for (int j = 0; j < outputs; ++j)
+      predicted[static_cast<std::size_t>(j)].push_back(esn.output(j));
+  }
+  ColumnsResult r;
+  r.us_per_step = us;
+  const Table held(d.begin() + static_cast<std::ptrdiff_t>(n), d.end());
+  for (std::size_t j = 0; j < predicted.size(); ++j)
+    r.nrmse.push_back(reservoir::nrmse(predicted[j], column(held, j)));
+  if (model) model->emplace(std::move(esn));
+  return r;
+}
+
+double mean(const std::vector<double>& v) {
+  double s = 0.0;
+  for (const double x : v) s += x;
+  return s / static_cast<double>(v.size());
+}
+
+/// fm eval with more than one input or target column.
+void run_eval_columns(const EvalOptions& o, const EsnParams& params, const Table& u,
+                      const Table& d) {
+  if (u.size() != d.size())
+    throw InputError(fmt::format("{} has {} rows but {} has {}; they must be equally long", o.input,
+                                 u.size(), o.target, d.size()));
+  std::vector<double> scores;
+  nlohmann::json per_column = nlohmann::json::array();
+  double total_us = 0.0;
+  for (int i = 0; i < o.seeds; ++i) {
+    const auto seed = static_cast<std::uint64_t>(o.seed) + static_cast<std::uint64_t>(i);
+    std::optional<reservoir::Esn> model;
+    const auto r = evaluate_columns(params, seed, u, d, o.train_fraction,
+                                    i == 0 && !o.save.empty() ? &model : nullptr);
+    scores.push_back(mean(r.nrmse));
+    per_column.push_back(r.nrmse);
+    total_us += r.us_per_step;
+    if (model) reservoir::save_model(o.save, *model);
+    if (!o.json)
+      fmt::print("seed {}: NRMSE per target column {:.4f} (mean {:.4f})\n", seed,
+                 fmt::join(r.nrmse, " "), scores.back());
+  }
+  const double median = quantile(scores, 0.5);
+  const double worst = *std::max_element(scores.begin(), scores.end());
+  const double us = total_us / static_cast<double>(scores.size());
+  if (o.json) {
+    fmt::print("{}\n", nlohmann::json({{"input", o.input},
+                                       {"target", o.target},
+                                       {"inputs", u.front().size()},
+                                       {"targets", d.front().size()},
+                                       {"train_fraction", o.train_fraction},
+                                       {"seed", o.seed},
+                                       {"seeds", o.seeds},
+                                       {"nrmse", scores},
+                                       {"nrmse_per_column", per_column},
+                                       {"median_nrmse", median},
+                                       {"max_nrmse", worst},
+                                       {"us_per_step", us}})
+                           .dump());
+  } else {
+    fmt::print("median of the mean NRMSE {:.4f}, worst {:.4f}, {:.2f} us per online step\n", median,
+               worst, us);
+  }
+}
+
 void run_eval(const EvalOptions& o) {
   require_in("fm eval", "--train-fraction", o.train_fraction, 0.0, 1.0, Bounds::Open);
   require_in("fm eval", "--seeds", o.seeds, 1, kMaxSeeds);
   const EsnParams params = load_config(o.config);
   if (!o.save.empty()) require_writable(o.save);
+  if (column_count(o.input) > 1 || column_count(o.target) > 1)
+    return run_eval_columns(o, params, read_table(o.input), read_table(o.target));
   const auto input = read_series(o.input);
   const auto target = read_series(o.target);
   if (input.size() != target.size()) {
@@ -136,22 +298,37 @@ void run_eval(const EvalOptions& o) {
   if (!o.save.empty() && !o.json) fmt::print("model of seed {} saved to {}\n", o.seed, o.save);
 }
 
+/// A model of several inputs or outputs: one line per row, the outputs separated by spaces.
+std::string predict_columns(reservoir::Esn& model, const std::string& input) {
+  const Table u = read_table(input);
+  if (u.front().size() != static_cast<std::size_t>(model.inputs()))
+    throw InputError(fmt::format("{}: {} columns, but the model has {} inputs", input,
+                                 u.front().size(), model.inputs()));
+  std::string text;
+  for (const auto& row : u) {
+    model.step(row);
+    for (int j = 0; j < model.outputs(); ++j)
+      text += fmt::format("{}{:.17g}", j == 0 ? "" : " ", model.output(j));
+    text += "\n";
+  }
+  return text;
+}
+
 void run_predict(const PredictOptions& o) {
   if (!o.out.empty()) require_writable(o.out);
   auto model = reservoir::load_model(o.model);
-  if (model.inputs() != 1) {
-    throw InputError(
-        fmt::format("{}: the model has {} inputs; fm predict feeds 1", o.model, model.inputs()));
-  }
-  const auto input = read_series(o.input);
   model.set_learning(false);
-  const auto predictions = reservoir::predict_series(model, input);
+  std::string text;
+  if (model.inputs() == 1 && model.outputs() == 1 && column_count(o.input) == 1) {
+    for (const double p : reservoir::predict_series(model, read_series(o.input)))
+      text += fmt::format("{:.17g}\n", p);
+  } else {
+    text = predict_columns(model, o.input);
+  }
   if (o.out.empty()) {
-    std::string text;
-    for (const double p : predictions) text += fmt::format("{:.17g}\n", p);
     fmt::print("{}", text);
   } else {
-    write_series(o.out, predictions);
+    write_file_atomically(o.out, text);
   }
 }
 
@@ -159,8 +336,13 @@ void add_eval(CLI::App& fm) {
   auto o = std::make_shared<EvalOptions>();
   auto* sub = fm.add_subcommand(
       "eval", "Train online on the first part of a series, freeze, score the rest (NRMSE)");
-  sub->add_option("--input", o->input, "Input series, one number per line")->required();
-  sub->add_option("--target", o->target, "Target series, same length")->required();
+  sub->add_option("--input", o->input,
+                  "Input series: one number per line, or several columns per line (spaces, tabs "
+                  "or commas): one reservoir input each")
+      ->required();
+  sub->add_option("--target", o->target,
+                  "Target series, same number of lines; several columns: one output each")
+      ->required();
   sub->add_option("--train-fraction", o->train_fraction, "Share used for training, in (0, 1)")
       ->capture_default_str();
   sub->add_option("--seeds", o->seeds, "Number of seeds S, S+1, ..., S+K-1")->capture_default_str();

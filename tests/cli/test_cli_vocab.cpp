@@ -10,6 +10,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -40,6 +41,13 @@ CliResult nh(const std::string& args, const fs::path& dir) {
 void write(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());
   std::ofstream(p) << text;
+}
+
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::stringstream ss(text);
+  for (std::string l; std::getline(ss, l);) lines.push_back(l);
+  return lines;
 }
 
 nlohmann::json summary(const fs::path& dir) {
@@ -335,6 +343,38 @@ TEST(CliVocab, TheSweepSpecExampleUsesKeysThatExist) {
       node = node[part];
     }
   }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CliVocab, FmEvalTakesSeveralInputAndTargetColumns) {
+  const fs::path d = neurohex::test::scratch_dir("test_cli_vocab", true);
+  std::string u, t;
+  for (int i = 0; i < 600; ++i) {
+    const double a = std::sin(0.15 * i), b = std::cos(0.07 * i);
+    u += std::to_string(a) + " " + std::to_string(b) + "\n";
+    t += std::to_string(std::tanh(a + b)) + "," + std::to_string(a * b) + "\n";
+  }
+  write(d / "u2.txt", u);
+  write(d / "t2.txt", t);
+  const CliResult r = nh("fm eval --input u2.txt --target t2.txt --json --save m.json", d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("inputs"), 2);
+  EXPECT_EQ(j.at("targets"), 2);
+  ASSERT_EQ(j.at("nrmse_per_column").at(0).size(), 2u);
+  for (const auto& v : j.at("nrmse_per_column").at(0)) EXPECT_LT(v.get<double>(), 0.5) << r.out;
+  const CliResult p = nh("fm predict --model m.json --input u2.txt", d);
+  ASSERT_EQ(p.code, 0) << p.err;
+  EXPECT_EQ(split_lines(p.out).size(), 600u);
+  EXPECT_EQ(p.out.substr(0, p.out.find('\n')).find(' ') != std::string::npos, true) << p.out;
+  write(d / "ragged.txt", "1 2\n3\n");
+  const CliResult bad = nh("fm eval --input ragged.txt --target ragged.txt", d);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("ragged.txt:2: 1 columns, but the first line has 2"), std::string::npos)
+      << bad.err;
 }
 
 }  // namespace

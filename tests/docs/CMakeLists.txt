@@ -7,3 +7,10 @@ add_test(NAME docs_check COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/do
 add_test(NAME cli_doc_check
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/cli-doc --cli $<TARGET_FILE:neurohex>
                  --check ${CMAKE_SOURCE_DIR}/docs/cli.md)
+
+# The README's gap story and claim count, and docs/media/gap_signals.png's record, are what the
+# commands make today (scripts/readme-facts reruns the demo's train + gap run, ≈ 15 s idle).
+add_test(NAME readme_facts_check
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/readme-facts
+                 --cli $<TARGET_FILE:neurohex> --check)
+set_tests_properties(readme_facts_check PROPERTIES TIMEOUT 600)
