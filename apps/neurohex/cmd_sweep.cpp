@@ -98,8 +98,9 @@ Registration reg{[](CLI::App& app) {
       ->check(CLI::ExistingDirectory);
   m->add_option("--out", args->merge_out, "Folder for the merged results.csv")->required();
   m->callback([args] { merge(*args); });
-  sub->callback([args, m] {
-    if (m->parsed()) return;
+  add_sweep_report(*sub);
+  sub->callback([args, m, sub] {
+    if (m->parsed() || sub->get_subcommand("report")->parsed()) return;
     run(*args);
   });
 }};

@@ -47,6 +47,9 @@ E parse_enum_option(std::string_view option, std::string_view text) {
   throw InputError(std::string(option) + " " + std::string(text) + ": valid: " + valid);
 }
 
+/// Adds `sweep report` to the `sweep` sub-command (cmd_sweep_report.cpp).
+void add_sweep_report(CLI::App& sweep_command);
+
 /// The exit code a sub-command reports (default 0).
 void set_exit_code(int code);
 int exit_code();

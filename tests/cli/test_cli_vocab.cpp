@@ -22,6 +22,7 @@
 #include "neurohex/experiment/run_config.hpp"
 #include "neurohex/experiment/run_folder.hpp"
 #include "neurohex/experiment/training.hpp"
+#include "neurohex/sweep/points.hpp"
 
 namespace {
 
@@ -375,6 +376,54 @@ TEST(CliVocab, FmEvalTakesSeveralInputAndTargetColumns) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("ragged.txt:2: 1 columns, but the first line has 2"), std::string::npos)
       << bad.err;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CliVocab, SweepPointsAggregateTheSeeds) {
+  using neurohex::sweep::ResultRow;
+  const auto row = [](const char* width, std::uint64_t seed, const char* success,
+                      const char* time) {
+    ResultRow r;
+    r.seed = seed;
+    r.parameters = {{"world.terrain.gap_width_m", width}};
+    r.metrics = {{"success", success}, {"success_time_s", time}};
+    return r;
+  };
+  const std::vector<ResultRow> rows = {row("0.15", 1, "true", "30"), row("0.15", 2, "true", "40"),
+                                       row("0.15", 3, "false", ""), row("0.25", 1, "false", ""),
+                                       row("0.25", 2, "false", "")};
+  const auto points = neurohex::sweep::summarise_points(rows);
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[0].runs, 3);
+  EXPECT_EQ(points[0].successes, 2);
+  EXPECT_NEAR(*points[0].success_rate(), 2.0 / 3.0, 1e-12);
+  EXPECT_EQ(*points[0].median_success_time_s, 35.0);
+  EXPECT_EQ(*points[1].success_rate(), 0.0);
+  EXPECT_FALSE(points[1].median_success_time_s.has_value());
+  EXPECT_EQ(neurohex::sweep::points_to_csv(points),
+            "world.terrain.gap_width_m,runs,judged,successes,success_rate,median_success_time_s\n"
+            "0.15,3,3,2,0.666667,35\n0.25,2,2,0,0,\n");
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CliVocab, SweepReportWritesTheSuccessRatePerPoint) {
+  const fs::path d = neurohex::test::scratch_dir("test_cli_vocab", true);
+  write(d / "s.yaml",
+        "scenario: gap\nsteps: 3\nargs: [--ablation, pure_cpg]\nparameters:\n"
+        "  world.terrain.gap_width_m: [0.1, 0.2]\nseeds: [1, 2]\n");
+  ASSERT_EQ(nh("sweep --spec s.yaml --out sw --jobs 2", d).code, 0);
+  const CliResult r = nh("sweep report sw", d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(d / "sw" / "points.csv"),
+            "world.terrain.gap_width_m,runs,judged,successes,success_rate,median_success_time_s\n"
+            "0.1,2,2,0,0,\n0.2,2,2,0,0,\n");
+  EXPECT_NE(r.out.find("success 0/2 (0 %)"), std::string::npos) << r.out;
 }
 
 }  // namespace
