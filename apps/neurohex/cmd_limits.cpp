@@ -3,6 +3,7 @@
 ///   neurohex limits --scenario gap|obstacle --weights W.json [--seeds K]
 ///                   [--ablation full|pure_cpg|no_reflexes|no_backbone|template] [--json]
 ///                   [--min M] [--max M] [--resolution M] [--threads N]
+///                   [--gap-depth M]
 /// Exit 0 = searched, 2 = bad input.
 #include <fmt/format.h>
 
@@ -26,6 +27,7 @@ struct LimitsArgs {
   std::string ablation = std::string(experiment::ablation_kind_name(defaults.ablation));
   bool json = false;
   std::optional<double> min, max, resolution;
+  std::optional<double> gap_depth;
 };
 
 experiment::LimitsConfig build(const LimitsArgs& a) {
@@ -35,6 +37,12 @@ experiment::LimitsConfig build(const LimitsArgs& a) {
     throw InputError(fmt::format("--scenario {}: valid: gap, obstacle", a.scenario));
   c.base.scenario = sim::parse_terrain(a.scenario);
   if (!a.weights.empty()) c.base.weights = a.weights;
+  if (a.gap_depth) {
+    c.base.world.terrain.gap_floor_depth_m = *a.gap_depth;
+    sim::TerrainParams t = c.base.world.terrain;
+    t.kind = c.base.scenario;
+    t.validate("--gap-depth: limits.world.terrain");
+  }
   c.ablation = experiment::parse_ablation(a.ablation, "--ablation");
   c.search = experiment::LimitsConfig::defaults_for(c.base.scenario);
   if (a.min) c.search.lo = *a.min;
@@ -87,6 +95,8 @@ Registration reg{[](CLI::App& app) {
   sub->add_option("--min", a->min, "easiest size in m (default: gap 0, obstacle 0.01)");
   sub->add_option("--max", a->max, "hardest size in m (default: gap 0.35, obstacle 0.30)");
   sub->add_option("--resolution", a->resolution, "search step in m (default 0.005)");
+  sub->add_option("--gap-depth", a->gap_depth,
+                  "gap floor depth below the platform tops in m (default 0.3; trench: 0.11)");
   sub->add_option("--threads", a->defaults.threads, "runs at once")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();

@@ -50,7 +50,7 @@ struct RunOptionsCli {
   std::vector<std::string> snapshots;
   bool json = false;
   bool keep_going = false;
-  std::optional<double> gap_width, obstacle_height, stairs_rise, stairs_tread, relief;
+  std::optional<double> gap_width, gap_depth, obstacle_height, stairs_rise, stairs_tread, relief;
   std::optional<int> stairs_steps;
 };
 
@@ -73,6 +73,7 @@ void apply_size(experiment::RunConfig& c, const std::optional<T>& value, const c
 void apply_terrain_options(const RunOptionsCli& o, experiment::RunConfig& c) {
   using T = sim::TerrainParams;
   apply_size(c, o.gap_width, "--gap-width", [](T& t, double v) { t.gap_width_m = v; });
+  apply_size(c, o.gap_depth, "--gap-depth", [](T& t, double v) { t.gap_floor_depth_m = v; });
   apply_size(c, o.obstacle_height, "--obstacle-height",
              [](T& t, double v) { t.obstacle_height_m = v; });
   apply_size(c, o.stairs_steps, "--stairs-steps", [](T& t, int v) { t.stairs_steps = v; });
@@ -229,6 +230,9 @@ Registration reg{[](CLI::App& app) {
   sub->add_flag("--keep-going", o->keep_going,
                 "walk on to the time limit after success or a flip (default: stop there)");
   sub->add_option("--gap-width", o->gap_width, "gap width in m, [0, 1] (default 0.15)");
+  sub->add_option("--gap-depth", o->gap_depth,
+                  "depth of the floor below the platform tops in m, (0, 20] (default 0.3: a "
+                  "drop; the authors' trench: 0.11)");
   sub->add_option("--obstacle-height", o->obstacle_height,
                   "obstacle height in m, (0, 0.5] (default 0.15)");
   sub->add_option("--stairs-steps", o->stairs_steps, "number of steps, 1…20 (default 4)");
