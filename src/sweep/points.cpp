@@ -43,7 +43,10 @@ std::optional<double> PointSummary::success_rate() const {
   return static_cast<double>(successes) / static_cast<double>(judged);
 }
 
-std::vector<PointSummary> summarise_points(const std::vector<ResultRow>& rows) {
+std::vector<PointSummary> summarise_points(const std::vector<ResultRow>& unordered) {
+  std::vector<ResultRow> rows = unordered;  // grid order: the points appear as the grid has them
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const ResultRow& a, const ResultRow& b) { return a.index < b.index; });
   std::vector<PointSummary> points;
   std::vector<std::vector<double>> times;
   for (const auto& row : rows) {

@@ -356,7 +356,9 @@ TEST(CliVocab, FmEvalTakesSeveralInputAndTargetColumns) {
   for (int i = 0; i < 600; ++i) {
     const double a = std::sin(0.15 * i), b = std::cos(0.07 * i);
     u += std::to_string(a) + " " + std::to_string(b) + "\n";
-    t += std::to_string(std::tanh(a + b)) + "," + std::to_string(a * b) + "\n";
+    // Learnable by a near-linear reservoir: a squashed sum and a delayed input (a product of
+    // the two inputs is not: NRMSE > 1 with the defaults).
+    t += std::to_string(std::tanh(a + b)) + "," + std::to_string(std::cos(0.07 * (i - 3))) + "\n";
   }
   write(d / "u2.txt", u);
   write(d / "t2.txt", t);
