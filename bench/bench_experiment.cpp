@@ -1,6 +1,6 @@
-// The whole closed loop as `neurohex run --ablation pure_cpg` does it (World + CPG agent + metrics + success judge +
-// contact agreement + CSV row), 270 control steps (10 s simulated) per iteration, per terrain.
-// Counter "rtf" = simulated seconds per CPU second.
+// The whole closed loop as `neurohex run --ablation pure_cpg` does it (World + CPG agent +
+// metrics + success judge + contact agreement + CSV row), 270 control steps (10 s simulated)
+// per iteration, per terrain. Counter "rtf" = simulated seconds per CPU second.
 #include <benchmark/benchmark.h>
 
 #include "neurohex/experiment/runner.hpp"

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -113,15 +114,27 @@ std::vector<std::string> split_fields(const std::string& line) {
   return fields;
 }
 
-/// Columns in the first non-empty line of `path` (1 when unreadable: read_series reports it).
+/// Longest first line column_count() reads (a file of one huge line is read_series' to refuse).
+constexpr std::size_t kMaxProbeBytes = 1 << 20;
+
+/// Columns in the first non-empty line of `path`; 1 for anything read_series must judge (not a
+/// regular file, unreadable, no line end within kMaxProbeBytes).
 std::size_t column_count(const std::string& path) {
-  std::ifstream in(path);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return 1;
+  std::ifstream in(path, std::ios::binary);
   std::string line;
-  while (std::getline(in, line)) {
+  for (char ch = 0; line.size() < kMaxProbeBytes && in.get(ch);) {
+    if (ch != '\n') {
+      line += ch;
+      continue;
+    }
     const auto fields = split_fields(line);
     if (!fields.empty()) return fields.size();
+    line.clear();
   }
-  return 1;
+  const auto fields = split_fields(line);
+  return fields.empty() || line.size() >= kMaxProbeBytes ? 1 : fields.size();
 }
 
 double parse_number(const std::string& path, std::size_t line_no, const std::string& text) {

@@ -45,6 +45,8 @@ RunConfig named_part(const RunConfig& c) {
 }
 
 std::optional<std::string> read_text(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return std::nullopt;  // never block on a device or FIFO
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
   std::ostringstream s;
