@@ -37,6 +37,7 @@ struct RunOptionsCli {
   std::string config;
   bool no_adaptation = false;
   bool learn = false;
+  bool gate = false;  ///< --gate: learning through the novelty gate
   std::string weights;
   std::vector<std::string> ablate;
   std::string forward_model;
@@ -44,6 +45,7 @@ struct RunOptionsCli {
   std::string video;
   std::string view = "three_quarter";
   std::vector<std::string> snapshots;
+  std::vector<std::string> changes;  ///< --change SPEC (sim/changes.hpp)
   bool json = false;
   bool keep_going = false;
   std::optional<double> gap_width, obstacle_height, stairs_rise, stairs_tread, relief;
@@ -69,7 +71,9 @@ experiment::RunConfig build_config(const RunOptionsCli& o) {
   if (o.seed) c.seed = *o.seed;
   if (o.no_adaptation) c.agent.ablation.adaptation = false;
   if (o.learn) c.learn_online = true;
+  if (o.gate) c.agent.gate.enabled = true;
   if (!o.weights.empty()) c.weights = o.weights;
+  c.world.changes.insert(c.world.changes.end(), o.changes.begin(), o.changes.end());
   for (const auto& a : o.ablate) {
     if (a == "reflexes") {
       c.agent.ablation.reflexes = false;
@@ -138,6 +142,9 @@ void print_human(const experiment::RunResult& r, const std::filesystem::path& di
       r.metrics.max_roll_deg, r.metrics.max_pitch_deg, r.flipped);
   fmt::print("  success {}\n", r.success ? (*r.success ? "yes" : "no") : "n/a (flat)");
   if (!r.error.empty()) fmt::print("  error: {}\n", r.error);
+  if (s.contains("changes")) {
+    for (const auto& ch : s["changes"]) fmt::print("  change: {}\n", ch["what"].get<std::string>());
+  }
   fmt::print("  wrote {}/{{config.yaml, series.csv, summary.json}}\n", dir.string());
 }
 
@@ -202,6 +209,11 @@ Registration reg{[](CLI::App& app) {
   sub->add_flag("--learn", o->learn,
                 "forward models learn online during the run (fresh reservoirs from --seed, or on "
                 "from --weights)");
+  sub->add_flag("--gate", o->gate,
+                "with --learn: each leg learns only while the novelty gate is open "
+                "(docs/adaptation.md)");
+  sub->add_option("--change", o->changes,
+                  "body/sensor/ground change KIND:ARGS[@T] (repeatable; docs/adaptation.md)");
   sub->add_option("--ablate", o->ablate, "switch off: reflexes | backbone (repeatable)");
   sub->add_option("--forward-model", o->forward_model,
                   "reservoir (default) | template (the CPG's stance flag with a fixed lag)");

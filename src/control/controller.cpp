@@ -66,6 +66,7 @@ void ControllerParams::validate(const std::string& where) const {
   gap.validate(where + ".gap");
   climb.validate(where + ".climb");
   faults.validate(where + ".faults");
+  gate.validate(where + ".gate");
 }
 
 std::optional<int> gait_output(cpg::Gait gait) {
@@ -108,9 +109,26 @@ void Controller::set_gait(cpg::Gait gait) {
 }
 
 void Controller::set_learning(bool on) {
+  learning_requested_ = on;
   for (int i = 0; i < kLegCount; ++i) {
-    models_[static_cast<std::size_t>(i)].set_learning(on && !foot_faulty(monitor_.leg_faults(i)));
+    const auto k = static_cast<std::size_t>(i);
+    const bool gated_off = params_.gate.enabled && !gates_[k].open;
+    models_[k].set_learning(on && !gated_off && !foot_faulty(monitor_.leg_faults(i)));
   }
+}
+
+void Controller::gate_learning(std::size_t i) {
+  auto& leg = telemetry_.legs[i];
+  const auto g = novelty_gate_step(params_.gate, gates_[i], {leg.stance, leg.fm.error});
+  leg.gate_open = g.open;
+  auto& model = models_[i];
+  if (g.opened && learning_requested_) {
+    auto& readout = model.network().readout();
+    readout.reset_covariance(readout.shared_covariance() ? 0 : output_,
+                             params_.gate.covariance_reset);
+  }
+  model.set_learning(learning_requested_ && g.open &&
+                     !foot_faulty(monitor_.leg_faults(static_cast<int>(i))));
 }
 
 void Controller::isolate_faulty_legs() {
@@ -136,7 +154,9 @@ void Controller::run_forward_models(const SensorFrame& frame, const cpg::CpgOutp
     auto& leg = telemetry_.legs[i];
     leg.stance = out.stance[i];
     leg.efference = out.efference_copy[i];
+    leg.learning = models_[i].learning();
     leg.fm = models_[i].step(leg.efference, leg.stance, frame.foot_contact[i], output_);
+    if (params_.gate.enabled) gate_learning(i);
     step_error_integrator(params_.integrator, drives_[i], leg.stance, leg.fm.filtered_error,
                           out.mi);
     leg.drive = drives_[i].drive;

@@ -48,6 +48,8 @@ void RunConfig::validate(std::string_view where) const {
   sim::WorldParams wp = world;
   wp.terrain.kind = scenario;
   wp.validate(w + ".world");
+  sim::require_onsets_before(world.changes, static_cast<double>(resolved_steps()) * kControlStepS,
+                             w + ".world.changes (--change)");
   agent.validate(w + ".agent");
   if (needs_weights() && weights.empty()) {
     throw InputError(

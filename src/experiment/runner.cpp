@@ -57,6 +57,15 @@ Json terrain_json(const RunConfig& c, const sim::TerrainLayout& l) {
   return j;
 }
 
+/// Every change in force (sim/changes.hpp), as written and in words.
+Json changes_json(const RunConfig& c) {
+  Json out = Json::array();
+  for (const auto& ch : sim::parse_changes(c.world.changes, c.world.robot, c.scenario, "changes")) {
+    out.push_back({{"spec", ch.spec}, {"onset_s", ch.onset_s}, {"what", sim::describe(ch)}});
+  }
+  return out;
+}
+
 Json summary_json(const RunConfig& c, const RunResult& r) {
   const WalkMetrics& m = r.metrics;
   const sim::RobotParams& robot = c.world.robot;
@@ -92,6 +101,7 @@ Json summary_json(const RunConfig& c, const RunResult& r) {
                 {"heading_deg", r.start.heading_deg},
                 {"distance_m", r.start.distance_m}};
   j["terrain"] = terrain_json(c, r.layout);
+  if (!c.world.changes.empty()) j["changes"] = changes_json(c);
   j["robot"] = {{"mass_kg", r.mass_kg},
                 {"leg_torque_limit_nm", robot.leg_torque_limit_nm},
                 {"bj_torque_limit_nm", robot.bj_torque_limit_nm},

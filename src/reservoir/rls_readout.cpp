@@ -112,6 +112,13 @@ Eigen::MatrixXd RlsReadout::covariance(int i) const {
   return full;
 }
 
+void RlsReadout::reset_covariance(int i, double value) {
+  const auto k = static_cast<std::size_t>(i);
+  rho_.at(k).setIdentity();
+  rho_[k] *= value;
+  bounds_[k] = value;
+}
+
 void RlsReadout::set(const Eigen::MatrixXd& w_out,
                      const std::vector<Eigen::MatrixXd>& covariances) {
   if (w_out.rows() != w_out_.rows() || w_out.cols() != w_out_.cols() ||

@@ -64,6 +64,7 @@ void WorldParams::validate(std::string_view where) const {
   stand.validate(w + ".stand");
   stability.validate(w + ".stability");
   faults.validate(w + ".faults");
+  parse_changes(changes, robot, terrain.kind, w + ".changes (--change)");
 }
 
 World::World(const WorldParams& params) : params_(params) {
@@ -95,6 +96,9 @@ World::World(const WorldParams& params) : params_(params) {
       std::sqrt(m->opt.gravity[0] * m->opt.gravity[0] + m->opt.gravity[1] * m->opt.gravity[1] +
                 m->opt.gravity[2] * m->opt.gravity[2]);
   reference_force_n_ = mass_kg_ * g / kLegCount;
+  changes_ = ChangeSet(
+      parse_changes(params_.changes, params_.robot, params_.terrain.kind, "world.changes"), m,
+      params_.robot);
 }
 
 MotorCommand World::stand_command() const {
@@ -153,6 +157,8 @@ void World::place_robot(std::uint64_t seed) {
 }
 
 SensorFrame World::reset(std::uint64_t seed) {
+  changes_.reset(model_.get());
+  changes_.apply_due(model_.get(), 0.0);  // changes from the start act before settling
   mj_resetData(model_.get(), data_.get());
   failure_.clear();
   take_last_warning();
@@ -182,6 +188,11 @@ SensorFrame World::step(const MotorCommand& command) {
     }
   }
   MotorCommand applied = command;
+  if (changes_.any()) {
+    const double now = data_->time - time_origin_s_;
+    changes_.apply_due(model_.get(), now);
+    changes_.hold(applied, now);
+  }
   if (faults_.active()) {
     std::array<double, kJointCount> measured{};
     for (int i = 0; i < kJointCount; ++i) measured[i] = data_->qpos[qpos_adr_[i]];
@@ -270,6 +281,28 @@ BodyPose World::body_pose() const {
   return p;
 }
 
+BodyPose World::imu_pose(double slope_rad) const {
+  if (slope_rad == 0.0) return body_pose();
+  // Gravity is rotated by the slope: the level frame's axes in world coordinates are the
+  // world's turned about y. An IMU reads attitude against gravity: R_level = A·R_world with
+  // A = [[c, 0, −s], [0, 1, 0], [s, 0, c]] (c, s of the slope).
+  const double c = std::cos(slope_rad), sn = std::sin(slope_rad);
+  const double* r = data_->xmat + 9 * rear_body_;
+  std::array<double, 9> l{};
+  for (int j = 0; j < 3; ++j) {
+    const auto u = static_cast<std::size_t>(j);
+    l[u] = c * r[j] - sn * r[6 + j];
+    l[3 + u] = r[3 + j];
+    l[6 + u] = sn * r[j] + c * r[6 + j];
+  }
+  BodyPose p = body_pose();
+  p.pitch_rad = std::asin(std::clamp(l[6], -1.0, 1.0));
+  p.yaw_rad = std::atan2(l[3], l[0]);
+  p.roll_rad = std::atan2(l[7], l[8]);
+  p.up_z = l[8];
+  return p;
+}
+
 std::array<double, kLegCount> World::foot_forces_n() const {
   std::array<double, kLegCount> f{};
   for (int i = 0; i < kLegCount; ++i) f[i] = data_->sensordata[touch_adr_[i]];
@@ -302,12 +335,13 @@ SensorFrame World::sense() {
   for (int i = 0; i < kJointCount; ++i) s.joint_angle_rad[i] = d->qpos[qpos_adr_[i]];
   const auto forces = params_.sensors.foot_force_mean ? foot_forces_mean_n() : foot_forces_n();
   for (int i = 0; i < kLegCount; ++i) {
-    s.foot_contact[i] = noisy(foot_contact_signal(forces[i], reference_force_n_));
+    const double gain = changes_.any() ? changes_.foot_gain(i, s.time_s) : 1.0;
+    s.foot_contact[i] = noisy(foot_contact_signal(gain * forces[i], reference_force_n_));
   }
   for (int i = 0; i < kRangeSensorCount; ++i) {
     s.range[i] = noisy(range_signal(range_distance_m(i), params_.sensors.range_m));
   }
-  const BodyPose pose = body_pose();
+  const BodyPose pose = changes_.any() ? imu_pose(changes_.slope_rad(s.time_s)) : body_pose();
   s.roll_rad = pose.roll_rad;
   s.pitch_rad = pose.pitch_rad;
   s.yaw_rad = pose.yaw_rad;

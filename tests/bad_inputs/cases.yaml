@@ -24,12 +24,84 @@ cases:
     about: no sub-command at all
     argv: []
     exit: 2
-    stderr: "neurohex: give a command: fm, gait, limits, reproduce, run, sweep, train"
+    stderr: "neurohex: give a command: adapt, fm, gait, limits, reproduce, run, sweep, train"
   - id: unknown-subcommand
     about: a sub-command that does not exist
     argv: [fly]
     exit: 2
     stderr: "neurohex fly: unknown command; valid: "
+
+  # ---- changes of the body, the senses and the ground (run --change, adapt) -------------
+  - id: change-unknown-kind
+    about: a change kind that does not exist
+    argv: [run, --no-adaptation, --change, wobble:1]
+    exit: 2
+    stderr: "change 'wobble:1': unknown change kind 'wobble'; valid: foot-gain:LEG:G"
+  - id: change-unknown-leg
+    about: a change on a leg that does not exist
+    argv: [run, --no-adaptation, --change, foot-gain:L7:0.5]
+    exit: 2
+    stderr: "change 'foot-gain:L7:0.5': unknown leg 'L7'; valid: R1, R2, R3, L1, L2, L3"
+  - id: change-gain-range
+    about: a foot gain outside (0, 2]
+    argv: [run, --no-adaptation, --change, foot-gain:L1:3]
+    exit: 2
+    stderr: "gain G = 3 is outside (0, 2]"
+  - id: change-mass-range
+    about: a payload outside (0, 3] kg
+    argv: [run, --no-adaptation, --change, payload:5]
+    exit: 2
+    stderr: "mass KG = 5 is outside (0, 3]"
+  - id: change-offset-range
+    about: a payload beyond the rear segment
+    argv: [run, --no-adaptation, --change, payload:1:0.5]
+    exit: 2
+    stderr: "offset X = 0.5 is outside [-0.155, 0.155]"
+  - id: change-scale-range
+    about: a tibia scale outside [0.4, 1)
+    argv: [run, --no-adaptation, --change, leg-short:R2:0.1]
+    exit: 2
+    stderr: "scale S = 0.1 is outside [0.4, 1)"
+  - id: change-angle-range
+    about: a slope outside ±15°
+    argv: [run, --no-adaptation, --change, slope:30]
+    exit: 2
+    stderr: "angle DEG = 30 is outside [-15, 15]"
+  - id: change-stiffness-range
+    about: a ground stiffness scale outside [0.02, 1)
+    argv: [run, --no-adaptation, --change, soft-ground:2]
+    exit: 2
+    stderr: "stiffness scale K = 2 is outside [0.02, 1)"
+  - id: change-arguments
+    about: a change with too few arguments
+    argv: [run, --no-adaptation, --change, foot-gain:L1]
+    exit: 2
+    stderr: "'foot-gain' takes 2 arguments, got 1"
+  - id: change-onset-not-number
+    about: an onset that is not a number
+    argv: [run, --no-adaptation, --change, slope:5@soon]
+    exit: 2
+    stderr: "onset T 'soon' is not a number"
+  - id: change-onset-after-end
+    about: a change that begins after the run's end
+    argv: [run, --no-adaptation, --steps, 100, --change, foot-gain:L1:0.5@40]
+    exit: 2
+    stderr: "onset T = 40 s is after the run's end (3.7037 s)"
+  - id: change-duplicate
+    about: two changes of the same kind on the same leg
+    argv: [run, --no-adaptation, --change, foot-gain:L1:0.5, --change, foot-gain:L1:0.8@10]
+    exit: 2
+    stderr: "a second 'foot-gain' change on L1 (the first: 'foot-gain:L1:0.5')"
+  - id: change-scenario
+    about: a change the scenario cannot take
+    argv: [run, --no-adaptation, --scenario, gap, --change, slope:5]
+    exit: 2
+    stderr: "the scenario cannot take a slope: only 'flat' can"
+  - id: adapt-no-change
+    about: adapt without a change
+    argv: [adapt, --weights, w.json]
+    exit: 2
+    stderr: "--change is required"
 
   # ---- run: options -----------------------------------------------------------------------
   - id: run-unknown-option

@@ -6,3 +6,7 @@ neurohex_add_test(control_tests
 neurohex_add_test(control_soak_tests
   SOURCES test_soak.cpp
   LIBS neurohex_control)
+
+neurohex_add_test(novelty_gate_tests
+  SOURCES test_novelty_gate.cpp
+  LIBS neurohex_control)

@@ -22,6 +22,7 @@
 #include "neurohex/control/error_integrator.hpp"
 #include "neurohex/control/fault_monitor.hpp"
 #include "neurohex/control/forward_model.hpp"
+#include "neurohex/control/novelty_gate.hpp"
 #include "neurohex/control/reflexes.hpp"
 #include "neurohex/cpg/cpg.hpp"
 #include "neurohex/robot.hpp"
@@ -98,6 +99,7 @@ struct ControllerParams {
   GaitBehaviours behaviours;
   Ablation ablation;
   FaultMonitorParams faults;  ///< sensor and servo fault detection (fault_monitor.hpp)
+  NoveltyGateParams gate;     ///< continual learning's novelty gate (novelty_gate.hpp); off
 
   /// Throws InputError naming `where` and the key.
   void validate(const std::string& where) const;
@@ -113,6 +115,7 @@ struct ControllerParams {
     v("behaviours", behaviours);
     v("ablation", ablation);
     v("faults", faults);
+    v("gate", gate);
   }
 };
 
@@ -134,6 +137,8 @@ struct LegTelemetry {
   double tc_max_shift_deg = 0.0;   ///< gap reach shift
   double fti_max_shift_deg = 0.0;  ///< gap extension shift
   std::uint8_t fault = 0;          ///< fault_monitor.hpp LegFaultBit bits (latched)
+  bool gate_open = false;          ///< the novelty gate lets this leg learn (novelty_gate.hpp)
+  bool learning = false;           ///< the forward model learned in this step
 };
 
 struct ControllerTelemetry {
@@ -176,6 +181,7 @@ class Controller {
   void plan_reflexes();
   void plan_backbone(const SensorFrame& frame);
   void isolate_faulty_legs();
+  void gate_learning(std::size_t leg);
   double trusted_foot_target(Leg leg) const;
   const GaitBehaviour& behaviour() const { return params_.behaviours.at(gait_); }
 
@@ -192,6 +198,8 @@ class Controller {
   FaultMonitor monitor_;
   MotorCommand last_command_;
   bool has_last_command_ = false;
+  bool learning_requested_ = false;
+  std::array<NoveltyGateState, kLegCount> gates_{};
 };
 
 }  // namespace neurohex::control

@@ -73,6 +73,10 @@ class RlsReadout {
   /// ρ_max, the eigenvalue bound of the anti-wind-up guard.
   double max_eigenvalue() const { return max_eigenvalue_; }
 
+  /// Sets ρ number i to value·I (weights kept): the readout re-learns as fast as a fresh one,
+  /// from where it is (hook of the novelty gate, control/novelty_gate.hpp).
+  void reset_covariance(int i, double value);
+
   /// Restores a trained readout (model loading). Shapes and the count of ρ must match.
   void set(const Eigen::MatrixXd& w_out, const std::vector<Eigen::MatrixXd>& covariances);
 

@@ -34,9 +34,11 @@
 #include <random>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "neurohex/core/error.hpp"
 #include "neurohex/robot.hpp"
+#include "neurohex/sim/changes.hpp"
 #include "neurohex/sim/faults.hpp"
 #include "neurohex/sim/model_loader.hpp"
 #include "neurohex/sim/robot_params.hpp"
@@ -94,6 +96,9 @@ struct WorldParams {
   StandParams stand;
   StabilityParams stability;
   FaultParams faults;  ///< injected sensor and servo faults (faults.hpp); none by default
+  /// Body, sensor and ground changes (changes.hpp specs, e.g. "foot-gain:L1:0.5@40"); none by
+  /// default.
+  std::vector<std::string> changes;
 
   /// Validates every part (InputError names "<where>.<part>" and the key).
   void validate(std::string_view where) const;
@@ -106,6 +111,7 @@ struct WorldParams {
     v("stand", stand);
     v("stability", stability);
     v("faults", faults);
+    v("changes", changes);
   }
 };
 
@@ -142,6 +148,9 @@ class World {
 
   /// Rear-segment pose now.
   BodyPose body_pose() const;
+  /// The rear segment's attitude against gravity (what an IMU reads) when gravity is rotated
+  /// by a slope change of `slope_rad`; body_pose() for 0.
+  BodyPose imu_pose(double slope_rad) const;
   /// Total mass of the compiled model (kg).
   double mass_kg() const { return mass_kg_; }
   /// F_ref = m·g/6 (N), the load that reads as foot contact 1.
@@ -166,6 +175,8 @@ class World {
   /// True after an instability; failure() says what happened.
   bool failed() const { return !failure_.empty(); }
   const std::string& failure() const { return failure_; }
+  /// The changes of this world (changes.hpp) and which are in force.
+  const ChangeSet& changes() const { return changes_; }
 
  private:
   void place_robot(std::uint64_t seed);
@@ -200,6 +211,7 @@ class World {
   long steps_ = 0;
   std::string failure_;
   FaultInjector faults_;
+  ChangeSet changes_;
 };
 
 }  // namespace neurohex::sim

@@ -1,0 +1,126 @@
+#pragma once
+/// @file novelty_gate.hpp
+/// The novelty gate of continual learning (docs/adaptation.md): per leg, it decides from the
+/// controller's own signals whether the forward model should learn now.
+///
+/// A brief mismatch between predicted and felt contact — ground missing for a few strides, a
+/// hit in swing, a step — is a feature of the terrain: the reflexes must act on it, and the
+/// model must not learn it away. A mismatch that persists stride after stride with the same
+/// shape is the leg's new normal (a changed sensor, body or ground): the model should learn it,
+/// until its prediction fits again.
+///
+/// Signals (per leg, per step): the CPG's stance flag (the gait phase) and the raw prediction
+/// error e = d − ŷ. A stride runs from one swing→stance switch of the stance flag to the next;
+/// each stride k gives its RMS error r_k and its signature s_k = (mean e in stance, mean e in
+/// swing).
+///
+/// Rule:
+/// - a stride is **mismatched** when r_k > open_rms;
+/// - the last `open_strides` strides are **regular** when the spread of their signatures
+///   (RMS distance from their mean) is below `regularity` × the mean signature's length, and
+///   the spread of their r_k is below `regularity` × their mean;
+/// - the gate **opens** when the last `open_strides` strides are all mismatched and regular;
+/// - it **closes** after `close_strides` strides in a row with r_k < close_rms (the model fits
+///   again), or after `max_open_strides` strides open (the mismatch is not learnable: it stops
+///   learning rather than chasing it).
+/// It never reads the time, the terrain or what changed.
+///
+/// Allocation-free, plain State, one `novelty_gate_step` per control step (like cpg/).
+#include <array>
+#include <string>
+
+namespace neurohex::control {
+
+/// Longest stride history the gate keeps.
+inline constexpr int kMaxGateStrides = 16;
+
+struct NoveltyGateParams {
+  /// Learning governed by the gate (continual learning). Off: learning is as the run sets it
+  /// (off with weights, on everywhere with --learn).
+  bool enabled = false;
+  /// A stride with RMS error above this is mismatched [choose: ≈ 2× the worst healthy leg on
+  /// flat ground (RMS ≈ 0.15–0.2 at NRMSE 0.2–0.25), below the 0.45 of the reflex threshold].
+  double open_rms = 0.3;
+  /// A stride with RMS error below this fits [choose: the healthy flat-ground level].
+  double close_rms = 0.2;
+  /// Mismatched regular strides in a row to open [choose: longer than a leg's gap or step
+  /// episode (2–4 strides, docs/adaptation.md); 5 strides = 8.8 s caterpillar, 11 s tetrapod,
+  /// 14 s wave].
+  int open_strides = 5;
+  /// Fitting strides in a row to close.
+  int close_strides = 3;
+  /// Largest stride-to-stride spread, relative to the size, that counts as regular [choose].
+  double regularity = 0.35;
+  /// Open at most this many strides, then close (an unlearnable mismatch) [choose].
+  int max_open_strides = 30;
+  /// A stride shorter than this (steps) is phase noise, not a stride: it is merged into the next.
+  int min_stride_steps = 6;
+  /// ρ of the leg's RLS readout is reset to this × I when the gate opens, so the readout
+  /// re-learns at the speed of a fresh one while keeping its weights [choose: a ridge of
+  /// 1/100 against the current weights; the fresh readout's I/β = 10⁴·I overshoots on noise].
+  double covariance_reset = 100.0;
+
+  void validate(const std::string& where) const;
+
+  template <class V>
+  void visit_fields(V& v) {
+    v("enabled", enabled);
+    v("open_rms", open_rms);
+    v("close_rms", close_rms);
+    v("open_strides", open_strides);
+    v("close_strides", close_strides);
+    v("regularity", regularity);
+    v("max_open_strides", max_open_strides);
+    v("min_stride_steps", min_stride_steps);
+    v("covariance_reset", covariance_reset);
+  }
+};
+
+/// What one stride left.
+struct StrideStats {
+  double rms = 0.0;
+  double stance_mean = 0.0;
+  double swing_mean = 0.0;
+};
+
+struct NoveltyGateState {
+  bool open = false;
+  bool was_stance = true;
+  bool started = false;  ///< a first swing→stance switch was seen (strides are whole)
+  // The current stride's sums.
+  int steps = 0;
+  double sum_sq = 0.0;
+  double sum_stance = 0.0;
+  double sum_swing = 0.0;
+  int stance_steps = 0;
+  int swing_steps = 0;
+  // The last strides (ring buffer).
+  std::array<StrideStats, kMaxGateStrides> history{};
+  int count = 0;  ///< strides in history (≤ kMaxGateStrides)
+  int head = 0;   ///< next slot
+  int mismatched_run = 0;
+  int fitting_run = 0;
+  int open_strides = 0;  ///< strides since the gate opened
+  long openings = 0;     ///< how often it opened (telemetry)
+};
+
+struct NoveltyGateInput {
+  bool stance = true;  ///< the CPG's stance flag of the leg
+  double error = 0.0;  ///< e = d − ŷ
+};
+
+struct NoveltyGateOutput {
+  bool open = false;
+  bool opened = false;      ///< opened in this step (reset the readout's covariance)
+  bool stride_end = false;  ///< a stride ended in this step
+  StrideStats stride;       ///< the stride that ended (when stride_end)
+  bool regular = false;     ///< the last open_strides strides are regular (when stride_end)
+};
+
+/// Whether the last `n` strides of `state` are regular (see the file comment).
+bool strides_regular(const NoveltyGateParams& params, const NoveltyGateState& state, int n);
+
+NoveltyGateOutput novelty_gate_step(const NoveltyGateParams& params, NoveltyGateState& state,
+                                    const NoveltyGateInput& input);
+
+}  // namespace neurohex::control

@@ -1,0 +1,127 @@
+// The novelty gate on synthetic foot-error signals: a brief, feature-like burst keeps it
+// closed; a persistent step change opens it, and it closes once the prediction fits again.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "neurohex/control/novelty_gate.hpp"
+#include "neurohex/core/error.hpp"
+
+namespace neurohex::control {
+namespace {
+
+constexpr int kStride = 40;  // steps per stride (tetrapod-like at 27 Hz)
+constexpr int kStance = 24;
+
+struct Walk {
+  NoveltyGateParams params = [] {
+    NoveltyGateParams p;
+    p.enabled = true;
+    return p;
+  }();
+  NoveltyGateState state;
+  std::mt19937_64 rng{7};
+  std::normal_distribution<double> noise{0.0, 0.05};
+  long step = 0;
+  int openings = 0;
+  long first_open = -1;
+  long last_close = -1;
+  bool was_open = false;
+
+  bool stance() const { return step % kStride < kStance; }
+  /// One step with the error `e` (plus healthy noise); returns whether the gate is open.
+  bool feed(double e) {
+    const auto out = novelty_gate_step(params, state, {stance(), e + noise(rng)});
+    if (out.opened) {
+      ++openings;
+      if (first_open < 0) first_open = step;
+    }
+    if (was_open && !out.open) last_close = step;
+    was_open = out.open;
+    ++step;
+    return out.open;
+  }
+  long stride() const { return step / kStride; }
+};
+
+TEST(NoveltyGate, HealthyWalkStaysClosed) {
+  Walk w;
+  for (int t = 0; t < 100 * kStride; ++t) EXPECT_FALSE(w.feed(0.0));
+  EXPECT_EQ(w.openings, 0);
+}
+
+TEST(NoveltyGate, GapLikeBurstKeepsItClosed) {
+  Walk w;
+  // Four strides of lost ground in stance (e → +1 as at a gap, the searching reflex's case),
+  // then ground again.
+  for (int t = 0; t < 20 * kStride; ++t) w.feed(0.0);
+  for (int t = 0; t < 4 * kStride; ++t) w.feed(w.stance() ? 1.0 : 0.0);
+  for (int t = 0; t < 40 * kStride; ++t) w.feed(0.0);
+  EXPECT_EQ(w.openings, 0);
+}
+
+TEST(NoveltyGate, HitsInSwingAndStepsKeepItClosed) {
+  Walk w;
+  // A hit in swing every few strides (e → −1 in swing), a step up and down (a few strides of
+  // early and late contact) — all shorter than the gate's window.
+  for (int rep = 0; rep < 10; ++rep) {
+    for (int t = 0; t < 3 * kStride; ++t) w.feed(0.0);
+    for (int t = 0; t < kStride; ++t) w.feed(w.stance() ? 0.0 : -1.0);
+    for (int t = 0; t < 2 * kStride; ++t) w.feed(w.stance() ? 0.4 : -0.6);
+  }
+  EXPECT_EQ(w.openings, 0);
+}
+
+TEST(NoveltyGate, IrregularPersistentMismatchKeepsItClosed) {
+  Walk w;
+  // Large errors every stride, but of changing sign and shape (rough ground): not regular.
+  std::uniform_real_distribution<double> level(-1.0, 1.0);
+  for (int s = 0; s < 60; ++s) {
+    const double a = level(w.rng), b = level(w.rng);
+    for (int t = 0; t < kStride; ++t) w.feed(w.stance() ? a : b);
+  }
+  EXPECT_EQ(w.openings, 0);
+}
+
+TEST(NoveltyGate, StepChangeInGainOpensAndClosesWhenThePredictionFits) {
+  Walk w;
+  for (int t = 0; t < 20 * kStride; ++t) w.feed(0.0);
+  // The foot sensor now reads half the force: in stance d sits 0.7 higher than predicted.
+  // While the gate is open a learner removes the offset (time constant 40 steps).
+  double learned = 0.0;
+  const long onset = w.step;
+  for (int t = 0; t < 60 * kStride; ++t) {
+    const bool st = w.stance();
+    const double e = st ? 0.7 - learned : 0.0;
+    if (w.feed(e) && st) learned += (0.7 - learned) / 40.0;
+  }
+  ASSERT_EQ(w.openings, 1);
+  const long open_after = (w.first_open - onset) / kStride;
+  EXPECT_GE(open_after, w.params.open_strides - 1);
+  EXPECT_LE(open_after, w.params.open_strides + 1);
+  ASSERT_GT(w.last_close, w.first_open);
+  EXPECT_LT((w.last_close - w.first_open) / kStride, 10);
+  EXPECT_FALSE(w.state.open);
+  EXPECT_NEAR(learned, 0.7, 0.05);
+}
+
+TEST(NoveltyGate, UnlearnableMismatchClosesAfterMaxOpenStrides) {
+  Walk w;
+  for (int t = 0; t < 200 * kStride; ++t) w.feed(w.stance() ? 0.7 : 0.0);
+  EXPECT_GE(w.openings, 2);  // opens, gives up after max_open_strides, opens again later
+  EXPECT_LE(w.openings, 200 / (w.params.open_strides + w.params.max_open_strides) + 1);
+}
+
+TEST(NoveltyGate, BadParamsNameTheKey) {
+  NoveltyGateParams p;
+  p.close_rms = 0.5;  // above open_rms
+  EXPECT_THROW(p.validate("agent.gate"), InputError);
+  try {
+    p.validate("agent.gate");
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("close_rms"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace neurohex::control
