@@ -10,8 +10,10 @@ using neurohex::SensorFrame;
 using neurohex::control::Controller;
 using neurohex::control::ControllerParams;
 
-void run_controller(benchmark::State& state, bool learning, neurohex::cpg::Gait gait) {
+void run_controller(benchmark::State& state, bool learning, neurohex::cpg::Gait gait,
+                    bool gated = false) {
   ControllerParams params;
+  params.gate.enabled = gated;
   Controller controller(params, gait, 1);
   controller.set_learning(learning);
   SensorFrame frame;
@@ -31,12 +33,19 @@ void BM_ControllerStepFrozen(benchmark::State& state) {
 void BM_ControllerStepLearning(benchmark::State& state) {
   run_controller(state, true, neurohex::cpg::Gait::Wave);
 }
+// Continual learning through the novelty gate (control/novelty_gate.hpp): the gate runs on
+// every leg; this synthetic foot signal keeps it closed, so BM_ControllerStepLearning (all six
+// legs learning) is the cost of an open gate on every leg.
+void BM_ControllerStepGated(benchmark::State& state) {
+  run_controller(state, true, neurohex::cpg::Gait::Wave, true);
+}
 void BM_ControllerStepGapMode(benchmark::State& state) {
   run_controller(state, false, neurohex::cpg::Gait::Caterpillar);
 }
 
 BENCHMARK(BM_ControllerStepFrozen);
 BENCHMARK(BM_ControllerStepLearning);
+BENCHMARK(BM_ControllerStepGated);
 BENCHMARK(BM_ControllerStepGapMode);
 
 }  // namespace

@@ -119,7 +119,8 @@ void Controller::set_learning(bool on) {
 
 void Controller::gate_learning(std::size_t i) {
   auto& leg = telemetry_.legs[i];
-  const auto g = novelty_gate_step(params_.gate, gates_[i], {leg.stance, leg.fm.error});
+  const auto g =
+      novelty_gate_step(params_.gate, gates_[i], {leg.stance, leg.fm.error, leg.fm.target});
   leg.gate_open = g.open;
   auto& model = models_[i];
   if (g.opened && learning_requested_) {

@@ -1,5 +1,6 @@
 #include "neurohex/control/novelty_gate.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "neurohex/core/validate.hpp"
@@ -8,16 +9,19 @@ namespace neurohex::control {
 
 namespace {
 
-StrideStats close_stride(NoveltyGateState& s) {
+StrideStats close_stride(NoveltyGateState& s, double std_floor) {
   StrideStats st;
   st.rms = std::sqrt(s.sum_sq / s.steps);
+  const double mean_d = s.sum_d / s.steps;
+  const double std_d = std::sqrt(std::max(0.0, s.sum_d2 / s.steps - mean_d * mean_d));
+  st.nrmse = st.rms / std::max(std_d, std_floor);
   st.stance_mean = s.stance_steps > 0 ? s.sum_stance / s.stance_steps : 0.0;
   st.swing_mean = s.swing_steps > 0 ? s.sum_swing / s.swing_steps : 0.0;
   s.history[static_cast<std::size_t>(s.head)] = st;
   s.head = (s.head + 1) % kMaxGateStrides;
   if (s.count < kMaxGateStrides) ++s.count;
   s.steps = s.stance_steps = s.swing_steps = 0;
-  s.sum_sq = s.sum_stance = s.sum_swing = 0.0;
+  s.sum_sq = s.sum_d = s.sum_d2 = s.sum_stance = s.sum_swing = 0.0;
   return st;
 }
 
@@ -30,7 +34,7 @@ const StrideStats& recent(const NoveltyGateState& s, int back) {
 void decide(const NoveltyGateParams& p, NoveltyGateState& s, const StrideStats& st,
             NoveltyGateOutput& out) {
   s.mismatched_run = st.rms > p.open_rms ? s.mismatched_run + 1 : 0;
-  s.fitting_run = st.rms < p.close_rms ? s.fitting_run + 1 : 0;
+  s.fitting_run = st.nrmse < p.close_nrmse ? s.fitting_run + 1 : 0;
   out.regular = strides_regular(p, s, p.open_strides);
   if (!s.open) {
     if (s.mismatched_run >= p.open_strides && out.regular) {
@@ -53,7 +57,8 @@ void decide(const NoveltyGateParams& p, NoveltyGateState& s, const StrideStats& 
 
 void NoveltyGateParams::validate(const std::string& where) const {
   require_in(where, "open_rms", open_rms, 0.0, 2.0, Bounds::OpenLow);
-  require_in(where, "close_rms", close_rms, 0.0, open_rms, Bounds::OpenLow);
+  require_in(where, "close_nrmse", close_nrmse, 0.0, 2.0, Bounds::OpenLow);
+  require_in(where, "std_floor", std_floor, 0.0, 2.0, Bounds::OpenLow);
   require_in(where, "open_strides", open_strides, 2.0, kMaxGateStrides);
   require_in(where, "close_strides", close_strides, 1.0, kMaxGateStrides);
   require_in(where, "regularity", regularity, 0.0, 2.0, Bounds::OpenLow);
@@ -94,16 +99,19 @@ NoveltyGateOutput novelty_gate_step(const NoveltyGateParams& p, NoveltyGateState
   if (touchdown) {
     if (s.started && s.steps >= p.min_stride_steps) {
       out.stride_end = true;
-      out.stride = close_stride(s);
+      out.stride = close_stride(s, p.std_floor);
       decide(p, s, out.stride, out);
     } else if (!s.started) {
       s.started = true;
       s.steps = s.stance_steps = s.swing_steps = 0;
-      s.sum_sq = s.sum_stance = s.sum_swing = 0.0;
+      s.sum_sq = s.sum_d = s.sum_d2 = s.sum_stance = s.sum_swing = 0.0;
     }
   }
+  const double d = std::isfinite(in.target) ? in.target : 0.0;
   ++s.steps;
   s.sum_sq += e * e;
+  s.sum_d += d;
+  s.sum_d2 += d * d;
   if (in.stance) {
     s.sum_stance += e;
     ++s.stance_steps;

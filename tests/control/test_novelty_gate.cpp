@@ -31,7 +31,9 @@ struct Walk {
   bool stance() const { return step % kStride < kStance; }
   /// One step with the error `e` (plus healthy noise); returns whether the gate is open.
   bool feed(double e) {
-    const auto out = novelty_gate_step(params, state, {stance(), e + noise(rng)});
+    // d: a stance/swing square wave (−1 / +0.7), as the healthy foot signal.
+    const auto out =
+        novelty_gate_step(params, state, {stance(), e + noise(rng), stance() ? -1.0 : 0.7});
     if (out.opened) {
       ++openings;
       if (first_open < 0) first_open = step;
@@ -114,12 +116,12 @@ TEST(NoveltyGate, UnlearnableMismatchClosesAfterMaxOpenStrides) {
 
 TEST(NoveltyGate, BadParamsNameTheKey) {
   NoveltyGateParams p;
-  p.close_rms = 0.5;  // above open_rms
+  p.close_nrmse = -0.1;
   EXPECT_THROW(p.validate("agent.gate"), InputError);
   try {
     p.validate("agent.gate");
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("close_rms"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("close_nrmse"), std::string::npos);
   }
 }
 

@@ -9,10 +9,10 @@
 /// shape is the leg's new normal (a changed sensor, body or ground): the model should learn it,
 /// until its prediction fits again.
 ///
-/// Signals (per leg, per step): the CPG's stance flag (the gait phase) and the raw prediction
-/// error e = d − ŷ. A stride runs from one swing→stance switch of the stance flag to the next;
-/// each stride k gives its RMS error r_k and its signature s_k = (mean e in stance, mean e in
-/// swing).
+/// Signals (per leg, per step): the CPG's stance flag (the gait phase), the foot signal d and the
+/// raw prediction error e = d − ŷ. A stride runs from one swing→stance switch of the stance flag
+/// to the next; each stride k gives its RMS error r_k, its NRMSE n_k = r_k / max(std d, std_floor)
+/// and its signature s_k = (mean e in stance, mean e in swing).
 ///
 /// Rule:
 /// - a stride is **mismatched** when r_k > open_rms;
@@ -20,7 +20,7 @@
 ///   (RMS distance from their mean) is below `regularity` × the mean signature's length, and
 ///   the spread of their r_k is below `regularity` × their mean;
 /// - the gate **opens** when the last `open_strides` strides are all mismatched and regular;
-/// - it **closes** after `close_strides` strides in a row with r_k < close_rms (the model fits
+/// - it **closes** after `close_strides` strides in a row with n_k < close_nrmse (the model fits
 ///   again), or after `max_open_strides` strides open (the mismatch is not learnable: it stops
 ///   learning rather than chasing it).
 /// It never reads the time, the terrain or what changed.
@@ -41,8 +41,11 @@ struct NoveltyGateParams {
   /// A stride with RMS error above this is mismatched [choose: ≈ 2× the worst healthy leg on
   /// flat ground (RMS ≈ 0.15–0.2 at NRMSE 0.2–0.25), below the 0.45 of the reflex threshold].
   double open_rms = 0.3;
-  /// A stride with RMS error below this fits [choose: the healthy flat-ground level].
-  double close_rms = 0.2;
+  /// A stride with NRMSE below this fits [choose: the healthy flat-ground level, below the 0.25
+  /// of a re-adapted leg].
+  double close_nrmse = 0.2;
+  /// Smallest std of d in a stride's NRMSE (a lifted leg's constant d) [choose: ¼ of d's range].
+  double std_floor = 0.25;
   /// Mismatched regular strides in a row to open [choose: longer than a leg's gap or step
   /// episode (2–4 strides, docs/adaptation.md); 5 strides = 8.8 s caterpillar, 11 s tetrapod,
   /// 14 s wave].
@@ -66,7 +69,8 @@ struct NoveltyGateParams {
   void visit_fields(V& v) {
     v("enabled", enabled);
     v("open_rms", open_rms);
-    v("close_rms", close_rms);
+    v("close_nrmse", close_nrmse);
+    v("std_floor", std_floor);
     v("open_strides", open_strides);
     v("close_strides", close_strides);
     v("regularity", regularity);
@@ -79,6 +83,7 @@ struct NoveltyGateParams {
 /// What one stride left.
 struct StrideStats {
   double rms = 0.0;
+  double nrmse = 0.0;
   double stance_mean = 0.0;
   double swing_mean = 0.0;
 };
@@ -90,6 +95,8 @@ struct NoveltyGateState {
   // The current stride's sums.
   int steps = 0;
   double sum_sq = 0.0;
+  double sum_d = 0.0;
+  double sum_d2 = 0.0;
   double sum_stance = 0.0;
   double sum_swing = 0.0;
   int stance_steps = 0;
@@ -105,8 +112,9 @@ struct NoveltyGateState {
 };
 
 struct NoveltyGateInput {
-  bool stance = true;  ///< the CPG's stance flag of the leg
-  double error = 0.0;  ///< e = d − ŷ
+  bool stance = true;   ///< the CPG's stance flag of the leg
+  double error = 0.0;   ///< e = d − ŷ
+  double target = 0.0;  ///< d, the foot signal
 };
 
 struct NoveltyGateOutput {
