@@ -84,7 +84,7 @@ cases:
     stderr: "onset T 'soon' is not a number"
   - id: change-onset-after-end
     about: a change that begins after the run's end
-    argv: [run, --no-adaptation, --steps, 100, --change, foot-gain:L1:0.5@40]
+    argv: [run, --no-adaptation, --steps, "100", --change, foot-gain:L1:0.5@40]
     exit: 2
     stderr: "onset T = 40 s is after the run's end (3.7037 s)"
   - id: change-duplicate
