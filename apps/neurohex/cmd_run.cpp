@@ -41,6 +41,7 @@ struct RunOptionsCli {
   std::string config;
   bool no_adaptation = false;
   bool learn = false;
+  bool gate = false;  ///< --gate: learning through the novelty gate
   std::string weights;
   std::vector<std::string> ablation;
   std::vector<std::string> ablate;
@@ -50,6 +51,7 @@ struct RunOptionsCli {
   std::string video;
   std::string view = "three_quarter";
   std::vector<std::string> snapshots;
+  std::vector<std::string> changes;  ///< --change SPEC (sim/changes.hpp)
   bool json = false;
   bool keep_going = false;
   std::optional<double> gap_width, gap_depth, obstacle_height, stairs_rise, stairs_tread, relief;
@@ -121,7 +123,9 @@ experiment::RunConfig build_config(const RunOptionsCli& o) {
   if (o.steps) c.steps = *o.steps;
   if (o.seed) c.seed = *o.seed;
   if (o.learn) c.learn_online = true;
+  if (o.gate) c.agent.gate.enabled = true;
   if (!o.weights.empty()) c.weights = o.weights;
+  c.world.changes.insert(c.world.changes.end(), o.changes.begin(), o.changes.end());
   apply_ablation_options(o, c);
   apply_terrain_options(o, c);
   c.validate(o.config.empty() ? "run" : o.config);
@@ -141,6 +145,9 @@ void print_human(const experiment::RunResult& r, const std::filesystem::path& di
       r.metrics.max_roll_deg, r.metrics.max_pitch_deg, r.flipped);
   fmt::print("  success {}\n", r.success ? (*r.success ? "yes" : "no") : "n/a (flat)");
   if (!r.error.empty()) fmt::print("  error: {}\n", r.error);
+  if (s.contains("changes")) {
+    for (const auto& ch : s["changes"]) fmt::print("  change: {}\n", ch["what"].get<std::string>());
+  }
   fmt::print("  wrote {}/{{config.yaml, series.csv, summary.json}}\n", dir.string());
 }
 
@@ -217,6 +224,11 @@ Registration reg{[](CLI::App& app) {
   sub->add_flag("--learn", o->learn,
                 "forward models learn online during the run (fresh reservoirs from --seed, or on "
                 "from --weights)");
+  sub->add_flag("--gate", o->gate,
+                "with --learn: each leg learns only while the novelty gate is open "
+                "(docs/adaptation.md)");
+  sub->add_option("--change", o->changes,
+                  "body/sensor/ground change KIND:ARGS[@T] (repeatable; docs/adaptation.md)");
   sub->add_option("--ablate", o->ablate,
                   "reflexes | backbone (repeatable): = --ablation no_reflexes | no_backbone");
   sub->add_option("--forward-model", o->forward_model,

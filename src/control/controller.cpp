@@ -68,6 +68,7 @@ void ControllerParams::validate(std::string_view where) const {
   gap.validate(w + ".gap");
   climb.validate(w + ".climb");
   faults.validate(w + ".faults");
+  gate.validate(w + ".gate");
 }
 
 ControllerState make_controller_state(const ControllerParams& params, cpg::Gait gait) {
@@ -108,6 +109,7 @@ void Controller::reset() {
   for (std::size_t i = 0; i < kLegCount; ++i) models_[i].restart(start_reservoir_states_[i]);
   state_ = make_controller_state(params_, gait_);
   set_gait(gait_);
+  if (params_.gate.enabled) set_learning(learning_requested_);  // every gate restarts closed
 }
 
 std::array<reservoir::Esn, kLegCount> Controller::networks() const {
@@ -146,10 +148,27 @@ void Controller::set_gait(cpg::Gait gait) {
 }
 
 void Controller::set_learning(bool on) {
+  learning_requested_ = on;
   for (int i = 0; i < kLegCount; ++i) {
-    models_[static_cast<std::size_t>(i)].set_learning(on &&
-                                                      !foot_faulty(state_.monitor.leg_faults(i)));
+    const auto k = static_cast<std::size_t>(i);
+    const bool gated_off = params_.gate.enabled && !state_.gates[k].open;
+    models_[k].set_learning(on && !gated_off && !foot_faulty(state_.monitor.leg_faults(i)));
   }
+}
+
+void Controller::gate_learning(std::size_t i) {
+  auto& leg = state_.telemetry.legs[i];
+  const auto g =
+      novelty_gate_step(params_.gate, state_.gates[i], {leg.stance, leg.fm.error, leg.fm.target});
+  leg.gate_open = g.open;
+  auto& model = models_[i];
+  if (g.opened && learning_requested_) {
+    auto& readout = model.network().readout();
+    readout.reset_covariance(readout.shared_covariance() ? 0 : output_,
+                             params_.gate.covariance_reset);
+  }
+  model.set_learning(learning_requested_ && g.open &&
+                     !foot_faulty(state_.monitor.leg_faults(static_cast<int>(i))));
 }
 
 void Controller::isolate_faulty_legs() {
@@ -176,7 +195,9 @@ void Controller::run_forward_models(const SensorFrame& frame, const cpg::CpgOutp
     auto& leg = state_.telemetry.legs[i];
     leg.stance = out.stance[i];
     leg.efference = out.efference_copy[i];
+    leg.learning = models_[i].learning();
     leg.fm = models_[i].step(leg.efference, leg.stance, frame.foot_contact[i], output_);
+    if (params_.gate.enabled) gate_learning(i);
     error_integrator_step(params_.integrator, state_.drives[i],
                           {leg.stance, leg.fm.filtered_error, out.mi});
     leg.drive = state_.drives[i].drive;

@@ -14,7 +14,8 @@ add_library(neurohex_experiment
   training.cpp
   limits.cpp
   parallel.cpp
-  weight_log.cpp)
+  weight_log.cpp
+  adapt.cpp)
 target_link_libraries(neurohex_experiment
   PUBLIC neurohex_core neurohex_sim neurohex_cpg neurohex_control neurohex_render
          nlohmann_json::nlohmann_json)

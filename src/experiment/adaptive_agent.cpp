@@ -85,6 +85,10 @@ std::string AdaptiveAgent::csv_header() const {
     }
   }
   h += ",bj.command_deg";
+  // With the novelty gate (control/novelty_gate.hpp): per leg 1 while the gate is open.
+  if (controller_->params().gate.enabled) {
+    for (const Leg leg : kAllLegs) h += fmt::format(",gate.{}", leg_name(leg));
+  }
   return h;
 }
 
@@ -99,6 +103,9 @@ void AdaptiveAgent::append_csv(std::string& row) const {
         static_cast<int>(leg.fault));
   }
   row += fmt::format(",{:.4g}", t.bj_command * controller_->params().cpg.joints.bj_range_deg);
+  if (controller_->params().gate.enabled) {
+    for (const auto& leg : t.legs) row += leg.gate_open ? ",1" : ",0";
+  }
 }
 
 void AdaptiveAgent::add_summary(nlohmann::json& summary) const {

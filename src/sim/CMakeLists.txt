@@ -7,5 +7,6 @@ add_library(neurohex_sim
   model_loader.cpp
   world.cpp
   faults.cpp
+  changes.cpp
   success.cpp)
 target_link_libraries(neurohex_sim PUBLIC neurohex_core mujoco::mujoco)

@@ -25,6 +25,7 @@
 #include "neurohex/control/error_integrator.hpp"
 #include "neurohex/control/fault_monitor.hpp"
 #include "neurohex/control/forward_model.hpp"
+#include "neurohex/control/novelty_gate.hpp"
 #include "neurohex/control/reflexes.hpp"
 #include "neurohex/cpg/cpg.hpp"
 #include "neurohex/robot.hpp"
@@ -101,6 +102,7 @@ struct ControllerParams {
   GaitBehaviours behaviours;
   Ablation ablation;
   FaultMonitorParams faults;  ///< sensor and servo fault detection (fault_monitor.hpp)
+  NoveltyGateParams gate;     ///< continual learning's novelty gate (novelty_gate.hpp); off
 
   /// Throws InputError naming `where` and the key.
   void validate(std::string_view where) const;
@@ -116,6 +118,7 @@ struct ControllerParams {
     v("behaviours", behaviours);
     v("ablation", ablation);
     v("faults", faults);
+    v("gate", gate);
   }
 };
 
@@ -137,6 +140,8 @@ struct LegTelemetry {
   double tc_max_shift_deg = 0.0;   ///< gap reach shift
   double fti_max_shift_deg = 0.0;  ///< gap extension shift
   std::uint8_t fault = 0;          ///< fault_monitor.hpp LegFaultBit bits (latched)
+  bool gate_open = false;          ///< the novelty gate lets this leg learn (novelty_gate.hpp)
+  bool learning = false;           ///< the forward model learned in this step
 };
 
 struct ControllerTelemetry {
@@ -162,6 +167,7 @@ struct ControllerState {
   ControllerTelemetry telemetry;
   MotorCommand last_command;  ///< the previous step's command (for the fault monitor)
   bool has_last_command = false;
+  std::array<NoveltyGateState, kLegCount> gates{};  ///< novelty_gate.hpp, per leg
 };
 
 /// The state at t = 0 of a controller walking `gait` (validated params).
@@ -218,6 +224,7 @@ class Controller {
   void plan_reflexes();
   void plan_backbone(const SensorFrame& frame);
   void isolate_faulty_legs();
+  void gate_learning(std::size_t leg);
   double trusted_foot_target(Leg leg) const;
   const GaitBehaviour& behaviour() const { return params_.behaviours.at(gait_); }
 
@@ -227,6 +234,7 @@ class Controller {
   std::array<LegForwardModel, kLegCount> models_;
   std::array<Eigen::VectorXd, kLegCount> start_reservoir_states_;  ///< x at construction
   ControllerState state_;
+  bool learning_requested_ = false;  ///< set_learning (with the gate: learning while it is open)
 };
 
 }  // namespace neurohex::control
