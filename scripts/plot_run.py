@@ -34,7 +34,7 @@ def main():
     ax[0].plot(t, column(rows, f"foot.{leg}"), label=f"foot signal d ({leg})")
     ax[0].plot(t, column(rows, f"pred.{leg}"), label="forward-model prediction")
     ax[0].set_ylabel("signal [-1, 1]")
-    ax[1].plot(t, column(rows, f"error.{leg}"), label="filtered error ē")
+    ax[1].plot(t, column(rows, f"error_filtered.{leg}"), label="filtered error ē")
     ax2 = ax[1].twinx()
     ax2.plot(t, column(rows, f"A.{leg}"), "C2", label="A (stance drive)")
     ax2.plot(t, column(rows, f"A_prev.{leg}"), "C3", label="A_prev")

@@ -6,13 +6,19 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <map>
 #include <memory>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "bindings.hpp"
 #include "controller_py.hpp"
 #include "convert.hpp"
 #include "neurohex/control/weights_file.hpp"
 #include "neurohex/cpg/gait.hpp"
+#include "neurohex/experiment/signals.hpp"
 
 namespace neurohex::python {
 namespace {
@@ -26,21 +32,43 @@ control::ControllerParams load_controller_params(const py::handle& params,
   return p;
 }
 
-/// Per-leg telemetry of the last step as a dict of numpy arrays (legs R1 … L3).
+/// Collects the controller's signals (experiment/signals.hpp) by name: a per-leg signal as an
+/// array in leg order (R1 … L3), a single one as a float.
+class TelemetryCollector final : public experiment::SignalVisitor {
+ public:
+  void operator()(const experiment::Signal& signal, std::string_view item, double value) override {
+    if (item.empty()) {
+      singles_.emplace_back(std::string(signal.name), value);
+      return;
+    }
+    Leg leg = Leg::R1;
+    if (!parse_leg(item, leg)) return;  // not a leg: the controller has no such signals
+    per_leg_[std::string(signal.name)][static_cast<std::size_t>(leg_index(leg))] = value;
+  }
+  py::dict to_dict() const {
+    py::dict d;
+    for (const auto& [name, legs] : per_leg_) d[py::str(name)] = to_array(legs.data(), legs.size());
+    for (const auto& [name, value] : singles_) d[py::str(name)] = value;
+    return d;
+  }
+
+ private:
+  std::map<std::string, std::array<double, kLegCount>> per_leg_;
+  std::vector<std::pair<std::string, double>> singles_;
+};
+
+/// Telemetry of the last step: every controller signal under its CSV name (docs/signals.md),
+/// plus the older names: target (= foot), prediction (= pred), error (= error_raw),
+/// filtered_error (= error_filtered), bj_command (network units) and adaptive_event.
 py::dict telemetry(const control::Controller& c) {
   const auto& t = c.telemetry();
-  std::array<double, kLegCount> target{}, prediction{}, error{}, filtered{};
-  for (std::size_t i = 0; i < t.legs.size(); ++i) {
-    target[i] = t.legs[i].fm.target;
-    prediction[i] = t.legs[i].fm.prediction;
-    error[i] = t.legs[i].fm.error;
-    filtered[i] = t.legs[i].fm.filtered_error;
-  }
-  py::dict d;
-  d["target"] = to_array(target.data(), target.size());
-  d["prediction"] = to_array(prediction.data(), prediction.size());
-  d["error"] = to_array(error.data(), error.size());
-  d["filtered_error"] = to_array(filtered.data(), filtered.size());
+  TelemetryCollector collect;
+  experiment::visit_controller_signals(t, c.params().cpg.joints.bj_range_deg, collect);
+  py::dict d = collect.to_dict();
+  d["target"] = d["foot"];
+  d["prediction"] = d["pred"];
+  d["error"] = d["error_raw"];
+  d["filtered_error"] = d["error_filtered"];
   d["bj_command"] = t.bj_command;
   d["adaptive_event"] = t.adaptive_event;
   return d;
@@ -108,8 +136,9 @@ Controller(gait="tetrapod", seed=1, weights=None, params=None, adaptation=None, 
       .def_property("learning", &PyController::learning, &PyController::set_learning)
       .def_property_readonly(
           "telemetry", [](const PyController& c) { return telemetry(c.controller()); },
-          "Forward-model signals of the last step per leg (target d, prediction, error e, "
-          "filtered error), the BJ command and whether a reflex acts next step.")
+          "The controller's signals of the last step under their series.csv names (per-leg "
+          "signals as arrays R1 … L3, docs/signals.md), plus the older keys target, prediction, "
+          "error (the raw error), filtered_error, bj_command (network units), adaptive_event.")
       .def_property_readonly(
           "params", [](const PyController& c) { return params_to_dict(c.controller().params()); })
       .def("save_weights", &save_controller_weights, py::arg("path"),

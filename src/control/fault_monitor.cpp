@@ -3,14 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
+#include "neurohex/core/units.hpp"
 #include "neurohex/core/validate.hpp"
 
 namespace neurohex::control {
 
 namespace {
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr int kMaxWindowSteps = 100000;  ///< bounds of the step counts: > 1 h at 27 Hz is a typo
 constexpr double kMaxSpanDeg = 360.0;    ///< no joint turns further than a full circle
 
@@ -126,8 +125,8 @@ void FaultMonitor::check_joints(const SensorFrame& raw, const MotorCommand& last
   if (++window_fill_ < params_.follow_window_steps) return;
   for (int j = 0; j < kBackboneJoint; ++j) {
     const auto k = static_cast<std::size_t>(j);
-    const double commanded = (cmd_hi_[k] - cmd_lo_[k]) * kRadToDeg;
-    const double measured = (meas_hi_[k] - meas_lo_[k]) * kRadToDeg;
+    const double commanded = rad_to_deg(cmd_hi_[k] - cmd_lo_[k]);
+    const double measured = rad_to_deg(meas_hi_[k] - meas_lo_[k]);
     if (commanded < params_.follow_min_span_deg) continue;  // nothing to follow: no verdict
     const bool follows = measured >= params_.follow_ratio * commanded;
     failed_windows_[k] = follows ? 0 : failed_windows_[k] + 1;

@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <numeric>
+
+#include "neurohex/core/units.hpp"
 
 namespace neurohex::cpg {
 
@@ -48,11 +49,11 @@ double mean_phase(const std::vector<long long>& events, const std::vector<long l
   for (const long long r : reference) {
     const auto it = std::lower_bound(events.begin(), events.end(), r);
     if (it == events.end()) break;
-    const double angle = 2.0 * std::numbers::pi * static_cast<double>(*it - r) / period;
+    const double angle = 2.0 * kPi * static_cast<double>(*it - r) / period;
     sum_sin += std::sin(angle);
     sum_cos += std::cos(angle);
   }
-  double phase = std::atan2(sum_sin, sum_cos) / (2.0 * std::numbers::pi);
+  double phase = std::atan2(sum_sin, sum_cos) / (2.0 * kPi);
   if (phase < 0.0) phase += 1.0;
   return phase >= 1.0 ? 0.0 : phase;
 }

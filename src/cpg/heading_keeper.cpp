@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <string>
 
 #include "neurohex/core/validate.hpp"
@@ -53,13 +52,6 @@ HeadingKeeperParams HeadingSchedule::at_mi(double mi) const {
   }
   const HeadingGains& g = gains(nearest);
   return HeadingKeeperParams{enabled, g.gain, g.integral_gain};
-}
-
-double wrap_angle(double rad) {
-  constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  double r = std::fmod(rad + std::numbers::pi, kTwoPi);
-  if (r < 0.0) r += kTwoPi;
-  return r - std::numbers::pi;
 }
 
 Steering keep_heading(const HeadingKeeperParams& params, double yaw_rad, double target_rad,

@@ -2,18 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <string>
 
 #include <fmt/format.h>
 
+#include "neurohex/core/units.hpp"
 #include "neurohex/core/validate.hpp"
 
 namespace neurohex::cpg {
 
 namespace {
-
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 void require_interval(const std::string& where, std::string_view key,
                       const std::array<double, 2>& range) {
@@ -78,13 +76,13 @@ double map_signal_rad(double signal, const std::array<double, 2>& network, doubl
                       double second_deg) {
   const double clipped = std::clamp(signal, network[0], network[1]);
   const double fraction = (clipped - network[0]) / (network[1] - network[0]);
-  return (first_deg + fraction * (second_deg - first_deg)) * kRadPerDeg;
+  return deg_to_rad(first_deg + fraction * (second_deg - first_deg));
 }
 
 namespace {
 
 double clip_deg(double rad, const std::array<double, 2>& limits_deg) {
-  return std::clamp(rad, limits_deg[0] * kRadPerDeg, limits_deg[1] * kRadPerDeg);
+  return std::clamp(rad, deg_to_rad(limits_deg[0]), deg_to_rad(limits_deg[1]));
 }
 
 /// Maps one joint of one leg: walking range + posture offset + reflex shift, then limits.
@@ -133,7 +131,7 @@ MotorCommand map_to_joints(const JointMapParams& params,
   }
   const double bj = std::clamp(bj_command.value_or(params.bj_normal), -1.0, 1.0);
   out.target_rad[kBackboneJoint] =
-      clip_deg(bj * params.bj_range_deg * kRadPerDeg, params.limits.bj_deg);
+      clip_deg(deg_to_rad(bj * params.bj_range_deg), params.limits.bj_deg);
   return out;
 }
 

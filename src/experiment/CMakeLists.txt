@@ -7,6 +7,7 @@ add_library(neurohex_experiment
   series_log.cpp
   progress.cpp
   runner.cpp
+  signals.cpp
   episode.cpp
   recorder.cpp
   adaptive_agent.cpp

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "neurohex/core/units.hpp"
+#include "neurohex/experiment/signals.hpp"
 
 namespace neurohex::experiment {
 
@@ -80,31 +81,9 @@ MotorCommand AdaptiveAgent::step(const SensorFrame& frame) {
   return command;
 }
 
-std::string AdaptiveAgent::csv_header() const {
-  std::string h;
-  for (const Leg leg : kAllLegs) {
-    const auto n = leg_name(leg);
-    for (const char* col :
-         {"input", "pred", "foot", "error", "A", "A_prev", "E", "off_ctr_deg", "off_fti_deg",
-          "elevate", "off_tc_max_deg", "off_fti_max_deg", "fault"}) {
-      h += fmt::format(",{}.{}", col, n);
-    }
-  }
-  h += ",bj.command_deg";
-  return h;
-}
-
-void AdaptiveAgent::append_csv(std::string& row) const {
-  const auto& t = controller_->telemetry();
-  for (const auto& leg : t.legs) {
-    row += fmt::format(
-        ",{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.5g},{:.4g},{:.4g},{},{:.4g},{:.4g},{}",
-        leg.efference, leg.fm.prediction, leg.fm.target, leg.fm.filtered_error, leg.drive,
-        leg.drive_prev, leg.elevation, leg.reflex.ctr_offset_deg, leg.reflex.fti_offset_deg,
-        leg.reflex.elevate ? 1 : 0, leg.tc_max_shift_deg, leg.fti_max_shift_deg,
-        static_cast<int>(leg.fault));
-  }
-  row += fmt::format(",{:.4g}", t.bj_command * controller_->params().cpg.joints.bj_range_deg);
+void AdaptiveAgent::signals(SignalVisitor& v) const {
+  visit_controller_signals(controller_->telemetry(), controller_->params().cpg.joints.bj_range_deg,
+                           v);
 }
 
 void AdaptiveAgent::add_summary(nlohmann::json& summary) const {
@@ -124,7 +103,6 @@ void AdaptiveAgent::add_summary(nlohmann::json& summary) const {
   summary["elevation_events"] = elevation;
   summary["bj_max_deg"] = steps_ > 0 ? bj_max_deg_ : 0.0;
   summary["bj_min_deg"] = steps_ > 0 ? bj_min_deg_ : 0.0;
-  summary["ablation"] = ablation_name(controller_->params());
   summary["faults"] = faults_json();
 }
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <cstdio>
 
 #include "neurohex/core/atomic_file.hpp"
 #include "neurohex/core/error.hpp"
@@ -42,6 +43,7 @@ Recorder::Recorder(const RecorderParams& params, std::optional<std::filesystem::
 Recorder::~Recorder() = default;
 
 void Recorder::on_step(sim::World& world, long step) {
+  last_step_ = step;
   bool snap = false;
   for (const auto& s : snapshots_) snap = snap || s.step == step;
   if (!video_ && !snap) return;
@@ -52,12 +54,46 @@ void Recorder::on_step(sim::World& world, long step) {
   renderer_->render_into(world.model(), world.data(), params_.camera, frame_);
   if (video_) video_->write_frame(frame_);
   for (const auto& s : snapshots_) {
-    if (s.step == step) render::write_png(s.file, frame_);
+    if (s.step != step) continue;
+    render::write_png(s.file, frame_);
+    written_.push_back(s);
   }
 }
 
+namespace {
+bool was_written(const std::vector<SnapshotRequest>& written, const SnapshotRequest& s) {
+  for (const auto& w : written) {
+    if (w.step == s.step && w.file == s.file) return true;
+  }
+  return false;
+}
+
+nlohmann::json snapshot_list(const std::vector<SnapshotRequest>& list) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& s : list) out.push_back({{"step", s.step}, {"file", s.file.string()}});
+  return out;
+}
+}  // namespace
+
 void Recorder::finish() {
   if (video_) video_->close();
+  for (const auto& s : snapshots_) {
+    if (was_written(written_, s)) continue;
+    fmt::print(stderr,
+               "warning: --snapshot {}:{} not written: the run ended at step {} (the goal was "
+               "reached, the robot flipped or the simulation failed; --keep-going walks on)\n",
+               s.step, s.file.string(), last_step_);
+  }
+}
+
+void Recorder::add_summary(nlohmann::json& summary) const {
+  if (snapshots_.empty()) return;
+  std::vector<SnapshotRequest> skipped;
+  for (const auto& s : snapshots_) {
+    if (!was_written(written_, s)) skipped.push_back(s);
+  }
+  summary["snapshots"] = {{"written", snapshot_list(written_)},
+                          {"skipped", snapshot_list(skipped)}};
 }
 
 long Recorder::frames_written() const {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "neurohex/core/units.hpp"
 #include "neurohex/experiment/recorder.hpp"
 #include "neurohex/experiment/reproduce_stages.hpp"
 #include "neurohex/experiment/reproduce_util.hpp"
@@ -15,7 +16,6 @@ namespace neurohex::experiment::repro {
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 constexpr int kSnapshotCount = 4;  // moments of each Fig. 7 run: ¼, ½, ¾ of the way and success
 
 RunOptions fast_options() {
@@ -130,17 +130,17 @@ std::string fig6_csv(const std::string& weights, const ReproduceSettings& settin
   const RunResult r = run_scenario(c, o);
   if (crossed) *crossed = r.success.value_or(false);
   const std::vector<std::string> names = {
-      "time_s",   "error.R1",    "A.R1",         "A_prev.R1",    "bj.command_deg",
-      "angle.BJ", "angle.R1.TC", "angle.R1.CTr", "angle.R1.FTi", "x_m"};
+      "time_s",   "error_filtered.R1", "A.R1",         "A_prev.R1",    "bj.command_deg",
+      "angle.BJ", "angle.R1.TC",       "angle.R1.CTr", "angle.R1.FTi", "x_m"};
   auto m = csv_columns(r.series_csv, names);
   std::string csv =
       "time_s,error,A,A_prev,bj_command_deg,bj_angle_deg,tc_deg,ctr_deg,fti_deg,x_m\n";
   for (std::size_t i = 0; i < m["time_s"].size(); ++i)
     csv += fmt::format("{:.4f},{:.5f},{:.5f},{:.5f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.4f}\n",
-                       m["time_s"][i], m["error.R1"][i], m["A.R1"][i], m["A_prev.R1"][i],
-                       m["bj.command_deg"][i], m["angle.BJ"][i] * kRadToDeg,
-                       m["angle.R1.TC"][i] * kRadToDeg, m["angle.R1.CTr"][i] * kRadToDeg,
-                       m["angle.R1.FTi"][i] * kRadToDeg, m["x_m"][i]);
+                       m["time_s"][i], m["error_filtered.R1"][i], m["A.R1"][i], m["A_prev.R1"][i],
+                       m["bj.command_deg"][i], rad_to_deg(m["angle.BJ"][i]),
+                       rad_to_deg(m["angle.R1.TC"][i]), rad_to_deg(m["angle.R1.CTr"][i]),
+                       rad_to_deg(m["angle.R1.FTi"][i]), m["x_m"][i]);
   return csv;
 }
 

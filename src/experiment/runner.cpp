@@ -148,7 +148,7 @@ RunResult run_scenario(const RunConfig& config, Agent& agent, const RunOptions& 
   RunResult r;
   r.layout = world.layout();
   r.mass_kg = world.mass_kg();
-  SeriesLog log(options.record_series ? steps : 0, agent.csv_header());
+  SeriesLog log(options.record_series ? steps : 0, &agent);
   ProgressBar bar(fmt::format("{} {}", sim::terrain_name(config.scenario),
                               cpg::gait_name(config.resolved_gait())),
                   steps, options.progress && stderr_is_terminal());
@@ -164,7 +164,8 @@ RunResult run_scenario(const RunConfig& config, Agent& agent, const RunOptions& 
     for (long t = 1; t <= steps; ++t) {
       const EpisodeStep& s = episode.step();
       if (options.record_series) {
-        log.add(t, s.command, episode.frame(), s.report.stance, s.pose, &agent);
+        log.add({t, s.command, episode.frame(), s.report.stance, s.pose, s.report.steering},
+                &agent);
       }
       if (options.observer) options.observer->on_step(world, t);
       r.steps_done = t;
@@ -189,8 +190,10 @@ RunResult run_scenario(const RunConfig& config, Agent& agent, const RunOptions& 
   r.success_time_s = judge.reached_at_s();
   r.agreement = episode.agreement(options.agreement_max_lag, options.agreement_skip_steps);
   r.series_csv = log.text();
+  r.series = log.series();
   r.summary = summary_json(config, r);
   agent.add_summary(r.summary);
+  if (options.observer) options.observer->add_summary(r.summary);
   return r;
 }
 

@@ -1,49 +1,86 @@
 #include "neurohex/experiment/series_log.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <iterator>
 
 namespace neurohex::experiment {
 
 namespace {
+
 constexpr std::size_t kBytesPerRow = 2000;  // reserve estimate (with the adaptive columns)
 
-std::string header(const std::string& extra) {
-  std::string h = "step,time_s";
-  for (int i = 0; i < kJointCount; ++i) h += ",target." + joint_name(i);
-  for (int i = 0; i < kJointCount; ++i) h += ",angle." + joint_name(i);
-  for (const Leg leg : kAllLegs) h += ",contact." + std::string(leg_name(leg));
-  for (const Leg leg : kAllLegs) h += ",stance." + std::string(leg_name(leg));
-  h += ",range.left,range.right,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg,steer.I3,steer.I4";
-  h += extra;
-  h += '\n';
-  return h;
-}
+class NameCollector final : public SignalVisitor {
+ public:
+  void operator()(const Signal& signal, std::string_view item, double /*value*/) override {
+    names.push_back(column_name(signal, item));
+  }
+  std::vector<std::string> names;
+};
+
+/// Appends the CSV cells of a row to `text` and the values to `row`.
+class RowWriter final : public SignalVisitor {
+ public:
+  RowWriter(std::string& text, std::vector<double>& row) : text_(text), row_(row) {}
+  void operator()(const Signal& signal, std::string_view /*item*/, double value) override {
+    auto out = std::back_inserter(text_);
+    if (!row_.empty()) text_ += ',';
+    switch (signal.format) {
+      case SignalFormat::Integer:
+        fmt::format_to(out, "{}", static_cast<long long>(value));
+        break;
+      case SignalFormat::Fixed3:
+        fmt::format_to(out, "{:.3f}", value);
+        break;
+      case SignalFormat::Fixed4:
+        fmt::format_to(out, "{:.4f}", value);
+        break;
+      case SignalFormat::Fixed5:
+        fmt::format_to(out, "{:.5f}", value);
+        break;
+      case SignalFormat::Fixed6:
+        fmt::format_to(out, "{:.6f}", value);
+        break;
+      case SignalFormat::General4:
+        fmt::format_to(out, "{:.4g}", value);
+        break;
+      case SignalFormat::General5:
+        fmt::format_to(out, "{:.5g}", value);
+        break;
+    }
+    row_.push_back(value);
+  }
+
+ private:
+  std::string& text_;
+  std::vector<double>& row_;
+};
+
 }  // namespace
 
-SeriesLog::SeriesLog(long reserve_steps, const std::string& extra_header) {
-  text_.reserve(static_cast<std::size_t>(reserve_steps) * kBytesPerRow);
-  text_ = header(extra_header);
+std::vector<std::string> series_columns(const Agent* agent) {
+  NameCollector names;
+  visit_step_signals(StepRecord{}, names);
+  if (agent) agent->signals(names);
+  return std::move(names.names);
 }
 
-void SeriesLog::add(long step, const MotorCommand& command, const SensorFrame& frame,
-                    const std::array<bool, kLegCount>& stance, const sim::BodyPose& pose,
-                    const Agent* agent) {
-  auto out = std::back_inserter(text_);
-  fmt::format_to(out, "{},{:.6f}", step, frame.time_s);
-  for (double v : command.target_rad) fmt::format_to(out, ",{:.6f}", v);
-  for (double v : frame.joint_angle_rad) fmt::format_to(out, ",{:.6f}", v);
-  for (double v : frame.foot_contact) fmt::format_to(out, ",{:.4f}", v);
-  for (bool s : stance) fmt::format_to(out, ",{}", s ? 1 : 0);
-  fmt::format_to(out, ",{:.4f},{:.4f},{:.5f},{:.5f},{:.5f},{:.3f},{:.3f},{:.3f}", frame.range[0],
-                 frame.range[1], pose.com_m[0], pose.com_m[1], pose.com_m[2],
-                 sim::rad_to_deg(pose.roll_rad), sim::rad_to_deg(pose.pitch_rad),
-                 sim::rad_to_deg(pose.yaw_rad));
-  const std::array<double, 2> steering = agent ? agent->report().steering : AgentReport{}.steering;
-  fmt::format_to(out, ",{:.5f},{:.5f}", steering[0], steering[1]);
-  if (agent) agent->append_csv(text_);
+SeriesLog::SeriesLog(long reserve_steps, const Agent* agent) : series_(series_columns(agent)) {
+  const auto rows = static_cast<std::size_t>(reserve_steps);
+  text_.reserve(rows * kBytesPerRow);
+  series_.reserve(rows);
+  row_.reserve(series_.names().size());
+  text_ = fmt::format("{}\n", fmt::join(series_.names(), ","));
+}
+
+void SeriesLog::add(const StepRecord& record, const Agent* agent) {
+  row_.clear();
+  RowWriter writer(text_, row_);
+  visit_step_signals(record, writer);
+  if (agent) agent->signals(writer);
   text_ += '\n';
+  series_.add_row(row_);
   ++rows_;
 }
 

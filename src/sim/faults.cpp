@@ -4,7 +4,7 @@
 
 #include <array>
 #include <limits>
-#include <numbers>
+#include "neurohex/core/units.hpp"
 
 #include "neurohex/core/error.hpp"
 #include "neurohex/core/validate.hpp"
@@ -84,7 +84,7 @@ void FootFault::validate(std::string_view where) const {
 void JointSensorFault::validate(std::string_view where) const {
   require_legs(where, legs, mode != SensorFaultMode::None);
   joint_or_throw(where, joint);
-  require_in(where, "value", value, -std::numbers::pi, std::numbers::pi);
+  require_in(where, "value", value, -kPi, kPi);
   require_onset(where, from_s);
 }
 

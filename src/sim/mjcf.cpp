@@ -10,7 +10,6 @@ namespace neurohex::sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxContacts = 200;     // MuJoCo 2.2 preallocation (a full buffer is reported)
 constexpr int kMaxConstraints = 800;  // 4 pyramid rows per contact; load time grows with it
 constexpr const char* kRobotCollision = "contype=\"2\" conaffinity=\"1\"";

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "../support/cli_test.hpp"
+#include "neurohex/experiment/recorder.hpp"
 #include "neurohex/render/renderer.hpp"
 
 namespace {
@@ -101,3 +102,31 @@ TEST(CliRun, BadInputExitsWith2AndSaysWhy) {
 }
 
 }  // namespace
+
+TEST(Recorder, SnapshotAfterTheLastStepWarnsAndTheSummaryListsIt) {
+  if (!neurohex::render::egl_available()) GTEST_SKIP() << "no EGL on this machine";
+  const fs::path dir = scratch();
+  const fs::path early = dir / "early.png";
+  const fs::path late = dir / "late.png";
+  fs::remove(early);
+  fs::remove(late);
+  neurohex::experiment::RecorderParams p;
+  p.width = 64;
+  p.height = 48;
+  neurohex::experiment::Recorder rec(p, std::nullopt, {{1, early}, {50, late}});
+  neurohex::sim::World world(neurohex::sim::WorldParams{});
+  world.reset(1);
+  for (long step = 0; step <= 3; ++step) rec.on_step(world, step);  // the run ends at step 3
+  testing::internal::CaptureStderr();
+  rec.finish();
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("--snapshot 50:" + late.string() + " not written"), std::string::npos) << err;
+  EXPECT_EQ(err.find("early.png"), std::string::npos) << err;
+  nlohmann::json summary;
+  rec.add_summary(summary);
+  ASSERT_EQ(summary.at("snapshots").at("written").size(), 1U);
+  EXPECT_EQ(summary["snapshots"]["written"][0].at("step"), 1);
+  EXPECT_EQ(summary["snapshots"]["skipped"][0].at("file"), late.string());
+  EXPECT_TRUE(fs::exists(early));
+  EXPECT_FALSE(fs::exists(late));
+}

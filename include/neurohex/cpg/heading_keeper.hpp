@@ -14,6 +14,7 @@
 /// uses the preset whose MI is nearest the requested MI.
 #include <string_view>
 
+#include "neurohex/core/units.hpp"
 #include "neurohex/cpg/gait.hpp"
 
 namespace neurohex::cpg {
@@ -83,8 +84,7 @@ struct Steering {
   double i4 = -1.0;  ///< right VRN input
 };
 
-/// Wraps an angle to [−π, π).
-double wrap_angle(double rad);
+using neurohex::wrap_angle;  // core/units.hpp: wraps an angle to [−π, π)
 
 /// Steering for measured `yaw_rad`, starting from the caller's base inputs. When disabled, the
 /// base inputs pass unchanged. `target_rad`, if not NaN, replaces the latched target.

@@ -38,12 +38,9 @@ class AdaptiveAgent final : public Agent {
   AgentReport report() const override { return report_; }
   std::string name() const override;
 
-  /// Extra CSV columns (after the runner's own): per leg the input (efference copy),
-  /// prediction, actual foot signal,
-  /// error, A, A_prev, E, the applied offsets and the fault bits; then the BJ command.
-  std::string csv_header() const override;
-  void append_csv(std::string& row) const override;
-  /// fm_nrmse, searching_events, elevation_events, bj_max_deg, bj_min_deg, ablation, and
+  /// The controller's signals (visit_controller_signals).
+  void signals(SignalVisitor& v) const override;
+  /// fm_nrmse, searching_events, elevation_events, bj_max_deg, bj_min_deg and
   /// faults: {any, legs: {R1: {faults: "foot_stuck", first_step: 271}}, range: {left: …}}.
   void add_summary(nlohmann::json& summary) const override;
 

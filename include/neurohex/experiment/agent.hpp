@@ -12,6 +12,10 @@
 #include "neurohex/robot.hpp"
 
 namespace neurohex::experiment {
+class SignalVisitor;
+}
+
+namespace neurohex::experiment {
 
 /// What an agent reports about its own state after each step, for logs and metrics.
 struct AgentReport {
@@ -33,9 +37,8 @@ class Agent {
   virtual AgentReport report() const = 0;
   /// Short name for logs ("cpg").
   virtual std::string name() const = 0;
-  /// Extra CSV columns of this agent (each prefixed by a comma), and one row of them.
-  virtual std::string csv_header() const { return {}; }
-  virtual void append_csv(std::string& /*row*/) const {}
+  /// The agent's own signals of its last step (signals.hpp), after the runner's in the CSV.
+  virtual void signals(SignalVisitor& /*v*/) const {}
   /// Adds the agent's own metrics to the run summary.
   virtual void add_summary(nlohmann::json& /*summary*/) const {}
 };

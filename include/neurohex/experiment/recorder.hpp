@@ -42,14 +42,22 @@ class Recorder final : public StepObserver {
            std::vector<SnapshotRequest> snapshots);
   ~Recorder() override;
   void on_step(sim::World& world, long step) override;
+  /// Closes the video; warns on stderr about every snapshot whose step the run did not reach
+  /// (it ended early: goal reached, flipped, unstable).
   void finish() override;
+  /// "snapshots": {"written": [{step, file}…], "skipped": [{step, file}…]} when any was asked.
+  void add_summary(nlohmann::json& summary) const override;
   long frames_written() const;
+  /// The snapshots written so far.
+  const std::vector<SnapshotRequest>& snapshots_written() const { return written_; }
 
  private:
   RecorderParams params_;
   std::unique_ptr<render::VideoWriter> video_;
   std::unique_ptr<render::Renderer> renderer_;
   std::vector<SnapshotRequest> snapshots_;
+  std::vector<SnapshotRequest> written_;
+  long last_step_ = -1;
   render::RgbImage frame_;
 };
 

@@ -27,6 +27,7 @@
 #include "neurohex/experiment/contact_agreement.hpp"
 #include "neurohex/experiment/metrics.hpp"
 #include "neurohex/experiment/run_config.hpp"
+#include "neurohex/experiment/signals.hpp"
 #include "neurohex/sim/world.hpp"
 
 namespace neurohex::experiment {
@@ -38,12 +39,14 @@ class StepObserver {
   virtual void on_step(sim::World& world, long step) = 0;
   /// Called once when the run ends (also after an instability).
   virtual void finish() {}
+  /// Adds what the observer wrote to the run summary (after finish()).
+  virtual void add_summary(nlohmann::json& /*summary*/) const {}
 };
 
 /// Options of the loop that are not part of the experiment.
 struct RunOptions {
   bool progress = false;             ///< progress bar on stderr (when it is a terminal)
-  bool record_series = true;         ///< build the CSV text
+  bool record_series = true;         ///< build the CSV text and the typed series
   StepObserver* observer = nullptr;  ///< optional
   int agreement_max_lag = 3;         ///< issue 4: best fixed lag ≤ 3 steps
   long agreement_skip_steps = 0;     ///< warm-up steps left out of the agreement
@@ -67,7 +70,10 @@ struct RunResult {
   sim::StartPose start;
   sim::TerrainLayout layout;
   double mass_kg = 0.0;
-  std::string series_csv;
+  std::string series_csv;  ///< series.csv (the columns of docs/signals.md)
+  /// The same signals typed, unrounded: `series.column("pred.R1")` (empty without
+  /// RunOptions::record_series).
+  Series series;
   nlohmann::json summary;  ///< the summary.json content
 };
 

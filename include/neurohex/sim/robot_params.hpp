@@ -17,16 +17,12 @@
 #include <array>
 #include <string_view>
 
+#include "neurohex/core/units.hpp"
+
 namespace neurohex::sim {
 
-/// Degrees → radians.
-constexpr double deg_to_rad(double deg) {
-  return deg * 3.14159265358979323846 / 180.0;
-}
-/// Radians → degrees.
-constexpr double rad_to_deg(double rad) {
-  return rad * 180.0 / 3.14159265358979323846;
-}
+using neurohex::deg_to_rad;  // core/units.hpp
+using neurohex::rad_to_deg;
 
 /// A closed joint range in degrees.
 struct RangeDeg {
