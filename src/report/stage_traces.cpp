@@ -83,7 +83,7 @@ Fig6Trace fig6_trace(const std::string& weights, const ReproduceSettings& settin
   experiment::RunOptions o;
   o.stop_on_flip = true;
   const experiment::RunResult r = experiment::run_scenario(c, o);
-  auto m = series_columns(r, {"time_s", "error.R1", "A.R1", "A_prev.R1", "bj.command_deg",
+  auto m = series_columns(r, {"time_s", "error_filtered.R1", "A.R1", "A_prev.R1", "bj.command_deg",
                               "angle.BJ", "angle.R1.TC", "angle.R1.CTr", "angle.R1.FTi", "x_m"});
   Fig6Trace t;
   t.crossed = r.success.value_or(false);

@@ -8,7 +8,7 @@
 
 namespace neurohex::report {
 
-/// The named recorded signals of a run, one vector per name, in the order asked. NumericalError
+/// The named recorded signals of a run, one vector per name, in the order asked. InputError
 /// naming a signal the run did not record.
 std::vector<std::vector<double>> series_columns(const experiment::RunResult& run,
                                                 const std::vector<std::string>& names);
