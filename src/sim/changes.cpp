@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "neurohex/core/error.hpp"
+#include "neurohex/core/units.hpp"
 #include "neurohex/sim/model_loader.hpp"
 
 namespace neurohex::sim {
@@ -293,7 +294,7 @@ void ChangeSet::apply(mjModel* m, const Change& c) {
       break;
     case ChangeKind::Slope: {
       const double g = mju_norm3(m->opt.gravity);
-      const double a = c.value * std::numbers::pi / 180.0;
+      const double a = deg_to_rad(c.value);
       m->opt.gravity[0] = -g * std::sin(a);
       m->opt.gravity[1] = 0.0;
       m->opt.gravity[2] = -g * std::cos(a);
@@ -393,17 +394,16 @@ void ChangeSet::hold(MotorCommand& command, double time_s) const {
   for (const auto& c : changes_) {
     if (c.kind != ChangeKind::LegLifted || time_s < c.onset_s) continue;
     const Leg leg = *c.leg;
-    const double to_rad = std::numbers::pi / 180.0;
     command.target_rad[joint_index(leg, LegJoint::TC)] =
-        lifted_.tc_deg[static_cast<std::size_t>(leg_position(leg))] * to_rad;
-    command.target_rad[joint_index(leg, LegJoint::CTr)] = lifted_.ctr_deg * to_rad;
-    command.target_rad[joint_index(leg, LegJoint::FTi)] = lifted_.fti_deg * to_rad;
+        deg_to_rad(lifted_.tc_deg[static_cast<std::size_t>(leg_position(leg))]);
+    command.target_rad[joint_index(leg, LegJoint::CTr)] = deg_to_rad(lifted_.ctr_deg);
+    command.target_rad[joint_index(leg, LegJoint::FTi)] = deg_to_rad(lifted_.fti_deg);
   }
 }
 
 double ChangeSet::slope_rad(double time_s) const {
   for (const auto& c : changes_) {
-    if (c.kind == ChangeKind::Slope && time_s >= c.onset_s) return c.value * std::numbers::pi / 180;
+    if (c.kind == ChangeKind::Slope && time_s >= c.onset_s) return deg_to_rad(c.value);
   }
   return 0.0;
 }
