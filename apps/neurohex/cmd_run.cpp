@@ -48,6 +48,7 @@ struct RunOptionsCli {
   bool keep_going = false;
   std::optional<double> gap_width, obstacle_height, stairs_rise, stairs_tread, relief;
   std::optional<int> stairs_steps;
+  std::string course;
 };
 
 // An option and the config key it sets (to name the option in range errors).
@@ -55,10 +56,13 @@ struct SizeOption {
   const char* option;
   const char* key;
 };
-constexpr SizeOption kSizeOptions[] = {
-    {"--gap-width", "gap_width_m"},       {"--obstacle-height", "obstacle_height_m"},
-    {"--stairs-steps", "stairs_steps"},   {"--stairs-rise", "stairs_rise_m"},
-    {"--stairs-tread", "stairs_tread_m"}, {"--relief", "uneven_relief_m"}};
+constexpr SizeOption kSizeOptions[] = {{"--gap-width", "gap_width_m"},
+                                       {"--obstacle-height", "obstacle_height_m"},
+                                       {"--stairs-steps", "stairs_steps"},
+                                       {"--stairs-rise", "stairs_rise_m"},
+                                       {"--stairs-tread", "stairs_tread_m"},
+                                       {"--relief", "uneven_relief_m"},
+                                       {"--course", "course"}};
 
 experiment::RunConfig build_config(const RunOptionsCli& o) {
   experiment::RunConfig c;
@@ -97,6 +101,7 @@ experiment::RunConfig build_config(const RunOptionsCli& o) {
   if (o.stairs_rise) t.stairs_rise_m = *o.stairs_rise;
   if (o.stairs_tread) t.stairs_tread_m = *o.stairs_tread;
   if (o.relief) t.uneven_relief_m = *o.relief;
+  if (!o.course.empty()) t.course = o.course;
   try {
     c.validate(o.config.empty() ? "run" : o.config);
   } catch (const InputError& e) {
@@ -187,8 +192,9 @@ Registration reg{[](CLI::App& app) {
   auto o = std::make_shared<RunOptionsCli>();
   auto* sub =
       app.add_subcommand("run", "Run one scenario (flat, gap, obstacle, stairs, uneven) in MuJoCo");
-  sub->add_option("--scenario", o->scenario,
-                  "flat | gap | obstacle | stairs | uneven (default: flat, or the config's)");
+  sub->add_option(
+      "--scenario", o->scenario,
+      "flat | gap | obstacle | stairs | uneven | course (default: flat, or the config's)");
   sub->add_option("--gait", o->gait,
                   "wave | tetrapod | caterpillar | tripod (default: the scenario's SPEC gait)");
   sub->add_option("--steps", o->steps, "control steps (default: the scenario's time limit)")
@@ -222,6 +228,8 @@ Registration reg{[](CLI::App& app) {
   sub->add_option("--stairs-rise", o->stairs_rise, "rise per step in m, (0, 0.3] (default 0.06)");
   sub->add_option("--stairs-tread", o->stairs_tread, "tread in m (default 0.25)");
   sub->add_option("--relief", o->relief, "uneven relief ± m, [0, 0.2] (default 0.03)");
+  sub->add_option("--course", o->course,
+                  "--scenario course only: a preset (mixed, hills) or a course YAML file");
   sub->callback([o] { run(*o); });
 }};
 

@@ -7,7 +7,8 @@ add_library(neurohex_control
   forward_model.cpp
   controller.cpp
   fault_monitor.cpp
-  weights_file.cpp)
+  weights_file.cpp
+  gait_selector.cpp)
 target_include_directories(neurohex_control PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(neurohex_control PUBLIC neurohex_core neurohex_cpg neurohex_reservoir)
 target_link_libraries(neurohex_control PRIVATE nlohmann_json::nlohmann_json)

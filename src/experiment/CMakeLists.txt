@@ -14,7 +14,9 @@ add_library(neurohex_experiment
   reproduce.cpp
   reproduce_fig3.cpp
   reproduce_runs.cpp
-  reproduce_util.cpp)
+  reproduce_util.cpp
+  course_summary.cpp
+  course_agents.cpp)
 target_include_directories(neurohex_experiment PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(neurohex_experiment
   PUBLIC neurohex_core neurohex_sim neurohex_cpg neurohex_control neurohex_render

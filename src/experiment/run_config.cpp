@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "neurohex/control/gait_selector.hpp"
 #include "neurohex/core/config.hpp"
 #include "neurohex/core/validate.hpp"
 
@@ -24,11 +25,14 @@ cpg::Gait default_gait(sim::TerrainKind scenario) {
       return cpg::Gait::Wave;
     case sim::TerrainKind::Uneven:
       return cpg::Gait::Tetrapod;
+    case sim::TerrainKind::Course:
+      return cpg::Gait::Wave;  // the one gait with a backbone mode for climbing
   }
   return cpg::Gait::Tripod;
 }
 
 cpg::Gait RunConfig::resolved_gait() const {
+  if (gait == kAutoGait) return control::GaitSelectorParams{}.cruise_gait;  // the start gait
   return gait.empty() ? default_gait(scenario) : cpg::parse_gait(gait);
 }
 
@@ -73,7 +77,7 @@ void load_run_config(const std::string& path, RunConfig& config) {
 
 std::string resolved_config_yaml(const RunConfig& config) {
   RunConfig r = config;
-  r.gait = std::string(cpg::gait_name(config.resolved_gait()));
+  if (config.gait != kAutoGait) r.gait = std::string(cpg::gait_name(config.resolved_gait()));
   r.steps = config.resolved_steps();
   r.world.terrain.kind = config.scenario;
   YAML::Emitter out;

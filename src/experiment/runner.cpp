@@ -9,6 +9,8 @@
 #include "neurohex/core/atomic_file.hpp"
 #include "neurohex/core/error.hpp"
 #include "neurohex/experiment/adaptive_agent.hpp"
+#include "neurohex/experiment/course.hpp"
+#include "neurohex/experiment/course_agents.hpp"
 #include "neurohex/experiment/progress.hpp"
 #include "neurohex/experiment/series_log.hpp"
 #include "neurohex/sim/success.hpp"
@@ -52,6 +54,9 @@ Json terrain_json(const RunConfig& c, const sim::TerrainLayout& l) {
       j["relief_m"] = t.uneven_relief_m;
       j["patch_length_m"] = t.uneven_length_m;
       j["cell_m"] = t.uneven_cell_m;
+      break;
+    case sim::TerrainKind::Course:
+      j["course"] = t.course;  // the sections: course_summary (experiment/course.hpp)
       break;
   }
   return j;
@@ -109,6 +114,7 @@ Json summary_json(const RunConfig& c, const RunResult& r) {
 }  // namespace
 
 std::unique_ptr<Agent> make_agent(const RunConfig& config) {
+  if (config.gait == kAutoGait) return make_auto_agent(config);  // course_agents.hpp
   const cpg::Gait gait = config.resolved_gait();
   if (!config.agent.ablation.adaptation && config.weights.empty() && !config.learn_online) {
     CpgAgentParams p;  // the pure CPG; with weights the forward models also run (fm_nrmse)
@@ -148,6 +154,7 @@ RunResult run_scenario(const RunConfig& config, Agent& agent, const RunOptions& 
   r.layout = world.layout();
   r.mass_kg = world.mass_kg();
   sim::SuccessJudge judge(config.scenario, world.layout());
+  CourseSummary course(config);  // section pass times; nothing for other scenarios
   ContactAgreementMeter agreement(config.contact_threshold, steps);
   SeriesLog log(options.record_series ? steps : 0, agent.csv_header());
   ProgressBar bar(fmt::format("{} {}", sim::terrain_name(config.scenario),
@@ -171,6 +178,7 @@ RunResult run_scenario(const RunConfig& config, Agent& agent, const RunOptions& 
       const sim::BodyPose pose = world.body_pose();
       meter.observe(world);
       judge.observe(pose, frame.time_s);
+      course.observe(pose, frame.time_s);
       if (report.has_stance) agreement.add(report.stance, frame.foot_contact);
       if (options.record_series) log.add(t, command, frame, report.stance, pose, &agent);
       if (options.observer) options.observer->on_step(world, t);
@@ -196,6 +204,7 @@ RunResult run_scenario(const RunConfig& config, Agent& agent, const RunOptions& 
   r.agreement = agreement.result(options.agreement_max_lag, options.agreement_skip_steps);
   r.series_csv = log.text();
   r.summary = summary_json(config, r);
+  course.add_summary(r.summary);
   agent.add_summary(r.summary);
   return r;
 }

@@ -5,7 +5,10 @@ namespace neurohex::sim {
 bool goal_reached(TerrainKind kind, const TerrainLayout& layout, const BodyPose& pose) {
   if (kind == TerrainKind::Flat) return false;
   const bool past = pose.com_m[0] >= layout.feature_end_x_m + layout.success_margin_m;
-  if (kind == TerrainKind::Stairs) return past && pose.com_m[2] > layout.top_z_m;
+  // A course: the stairs rule generalised, above the ground where the last section ends.
+  if (kind == TerrainKind::Stairs || kind == TerrainKind::Course) {
+    return past && pose.com_m[2] > layout.top_z_m;
+  }
   return past;
 }
 

@@ -9,17 +9,19 @@
 
 #include "neurohex/core/error.hpp"
 #include "neurohex/core/validate.hpp"
+#include "neurohex/sim/course.hpp"
 
 namespace neurohex::sim {
 
 namespace {
 
-constexpr std::array<std::pair<TerrainKind, std::string_view>, 5> kTerrainNames = {{
+constexpr std::array<std::pair<TerrainKind, std::string_view>, 6> kTerrainNames = {{
     {TerrainKind::Flat, "flat"},
     {TerrainKind::Gap, "gap"},
     {TerrainKind::Obstacle, "obstacle"},
     {TerrainKind::Stairs, "stairs"},
     {TerrainKind::Uneven, "uneven"},
+    {TerrainKind::Course, "course"},
 }};
 
 // SPEC §6 time limits and success margins.
@@ -138,6 +140,11 @@ double fade_factor(double distance, double fade) {
 
 }  // namespace
 
+std::string terrain_box(std::string_view name, double x0, double x1, double y0, double y1,
+                        double z0, double z1, double friction, std::string_view material) {
+  return box(name, x0, x1, y0, y1, z0, z1, friction, material);
+}
+
 std::span<const std::pair<TerrainKind, std::string_view>> enum_names(TerrainKind) {
   return kTerrainNames;
 }
@@ -177,6 +184,7 @@ void TerrainParams::validate(std::string_view where) const {
   require_in(where, "uneven_smoothing_m", uneven_smoothing_m, 0.0, uneven_length_m);
   require_in(where, "uneven_fade_m", uneven_fade_m, 0.0, uneven_length_m / 2);
   require_in(where, "uneven_base_m", uneven_base_m, 0.0, kMaxSizeM, Bounds::OpenLow);
+  validate_course_choice(*this, where);
 }
 
 TerrainLayout terrain_layout(const TerrainParams& p) {
@@ -208,6 +216,8 @@ TerrainLayout terrain_layout(const TerrainParams& p) {
       l.success_margin_m = kUnevenMarginM;
       l.time_limit_s = kClimbTimeLimitS;
       break;
+    case TerrainKind::Course:
+      return course_layout(load_course(p.course));
   }
   return l;
 }
@@ -263,6 +273,8 @@ TerrainMjcf terrain_mjcf(const TerrainParams& p) {
       out.assets = uneven_asset(p);
       out.geoms = uneven_geoms(p);
       break;
+    case TerrainKind::Course:
+      return course_mjcf(load_course(p.course), p);
   }
   return out;
 }

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "neurohex/core/validate.hpp"
+#include "neurohex/sim/course.hpp"
 #include "neurohex/sim/mjcf.hpp"
 
 namespace neurohex::sim {
@@ -111,6 +112,10 @@ MotorCommand World::stand_command() const {
 }
 
 void World::write_height_field(std::uint64_t seed) {
+  if (params_.terrain.kind == TerrainKind::Course) {
+    write_course_height_fields(model_.get(), params_.terrain, seed);
+    return;
+  }
   if (params_.terrain.kind != TerrainKind::Uneven) return;
   mjModel* m = model_.get();
   const int id = require_id(m, mjOBJ_HFIELD, std::string(kUnevenHfieldName));

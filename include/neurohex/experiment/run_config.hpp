@@ -29,6 +29,9 @@
 
 namespace neurohex::experiment {
 
+/// `gait: auto`: the behaviour selector chooses the gait while walking (course_agents.hpp).
+inline constexpr std::string_view kAutoGait = "auto";
+
 /// The gait SPEC §6 uses for a scenario: flat tripod, gap caterpillar, obstacle and stairs
 /// wave, uneven tetrapod.
 cpg::Gait default_gait(sim::TerrainKind scenario);

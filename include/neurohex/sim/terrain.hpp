@@ -25,9 +25,10 @@
 namespace neurohex::sim {
 
 /// The scenarios of SPEC §6.
-enum class TerrainKind { Flat, Gap, Obstacle, Stairs, Uneven };
+enum class TerrainKind { Flat, Gap, Obstacle, Stairs, Uneven, Course };
 
-/// Names used by configs and the CLI: "flat", "gap", "obstacle", "stairs", "uneven".
+/// Names used by configs and the CLI: "flat", "gap", "obstacle", "stairs", "uneven", "course"
+/// (a sequence of sections, course.hpp).
 std::span<const std::pair<TerrainKind, std::string_view>> enum_names(TerrainKind);
 /// The name of a kind.
 std::string_view terrain_name(TerrainKind kind);
@@ -60,6 +61,8 @@ struct TerrainParams {
   double uneven_smoothing_m = 0.1;
   double uneven_fade_m = 0.1;  ///< heights fade to 0 within this distance of the border
   double uneven_base_m = 0.1;  ///< thickness of the ground boxes around the patch
+  /// course scenario only: a preset name or a course YAML file (course.hpp); "" otherwise
+  std::string course;
 
   /// Throws InputError naming the key and its allowed range.
   void validate(std::string_view where) const;
@@ -84,6 +87,7 @@ struct TerrainParams {
     v("uneven_smoothing_m", uneven_smoothing_m);
     v("uneven_fade_m", uneven_fade_m);
     v("uneven_base_m", uneven_base_m);
+    v("course", course);
   }
 };
 
@@ -126,6 +130,11 @@ struct TerrainMjcf {
   std::string geoms;   ///< goes inside <worldbody>
 };
 TerrainMjcf terrain_mjcf(const TerrainParams& params);
+
+/// One terrain box geom spanning [x0, x1] × [y0, y1] × [z0, z1] (what every terrain is built of).
+std::string terrain_box(std::string_view name, double x0, double x1, double y0, double y1,
+                        double z0, double z1, double friction,
+                        std::string_view material = "terrain");
 
 /// Name of the height-field asset of the uneven terrain ("uneven_patch").
 inline constexpr std::string_view kUnevenHfieldName = "uneven_patch";
