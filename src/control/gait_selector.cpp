@@ -25,10 +25,19 @@ bool sees_riser(const GaitSelectorParams& p, const GaitSelectorInput& in) {
   return std::ranges::max(in.range) >= p.range_enter;
 }
 
+// Both front legs lost ground while the middle and hind legs stand firm: an edge across the
+// path, not the leg-by-leg losses of uneven ground.
 bool front_lost_ground(const GaitSelectorParams& p, const GaitSelectorInput& in) {
-  const double front = 0.5 * (in.drive_prev[static_cast<std::size_t>(leg_index(Leg::R1))] +
-                              in.drive_prev[static_cast<std::size_t>(leg_index(Leg::L1))]);
-  return front >= p.gap_enter;
+  double front = 1e9, rest = 0.0;
+  for (const Leg leg : kAllLegs) {
+    const double a = in.drive_prev[static_cast<std::size_t>(leg_index(leg))];
+    if (is_front(leg)) {
+      front = std::min(front, a);
+    } else {
+      rest = std::max(rest, a);
+    }
+  }
+  return front >= p.gap_enter && rest < p.quiet_drive;
 }
 
 bool legs_quiet(const GaitSelectorParams& p, const GaitSelectorInput& in) {
@@ -101,11 +110,12 @@ cpg::Gait behaviour_gait(const GaitSelectorParams& p, Behaviour b) {
 GaitSelectorOutput gait_selector_step(const GaitSelectorParams& p, GaitSelectorState& s,
                                       const GaitSelectorInput& in) {
   const double pitch_deg = to_deg(in.pitch_rad);
-  const bool riser = sees_riser(p, in);
+  // A riser ahead of a level or nose-up body (nose-down, the rays see the far side of a dip).
+  const bool riser = sees_riser(p, in) && pitch_deg > -p.pitch_level_deg;
   const bool nose_up = pitch_deg > p.pitch_enter_deg;
   // Climbing has priority: a riser ahead or a nose-up body, from cruise or from the gap mode.
   s.enter_climb_count = (riser || nose_up) ? s.enter_climb_count + 1 : 0;
-  const bool gap_cond = front_lost_ground(p, in) && !riser && pitch_deg > -p.pitch_level_deg;
+  const bool gap_cond = front_lost_ground(p, in) && !riser;
   s.enter_gap_count = gap_cond ? s.enter_gap_count + 1 : 0;
   GaitSelectorOutput out;
   if (s.behaviour != Behaviour::Climb && s.enter_climb_count >= p.confirm_steps) {

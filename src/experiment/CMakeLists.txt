@@ -16,7 +16,8 @@ add_library(neurohex_experiment
   reproduce_runs.cpp
   reproduce_util.cpp
   course_summary.cpp
-  course_agents.cpp)
+  course_agents.cpp
+  course.cpp)
 target_include_directories(neurohex_experiment PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(neurohex_experiment
   PUBLIC neurohex_core neurohex_sim neurohex_cpg neurohex_control neurohex_render

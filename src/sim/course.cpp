@@ -238,6 +238,7 @@ TerrainParams uneven_params(const CourseSection& s, const TerrainParams& base) {
   p.uneven_length_m = s.length_m;
   p.uneven_relief_m = s.relief_m;
   p.uneven_smoothing_m = s.smoothing_m;
+  p.feature_width_m = kCourseWidthM;
   return p;
 }
 
@@ -249,7 +250,7 @@ double lowest_ground(const std::vector<SectionExtent>& ext) {
 
 std::string section_geoms(const CourseSection& s, const SectionExtent& e, int i, double floor_z,
                           const TerrainParams& p) {
-  const double w = p.feature_width_m / 2, mu = p.ground_friction, x = e.start_x_m, z = e.start_z_m;
+  const double w = kCourseWidthM / 2, mu = p.ground_friction, x = e.start_x_m, z = e.start_z_m;
   std::string out;
   switch (s.kind) {
     case SectionKind::Flat:
@@ -453,7 +454,7 @@ HeightField course_uneven_field(const CourseSection& s, const TerrainParams& p, 
 TerrainMjcf course_mjcf(const Course& course, const TerrainParams& p) {
   const auto ext = course_extents(course);
   const double floor_z = lowest_ground(ext) - kCourseFloorDepthM;
-  const double w = p.feature_width_m / 2, mu = p.ground_friction;
+  const double w = kCourseWidthM / 2, mu = p.ground_friction;
   TerrainMjcf out;
   out.geoms = fmt::format(
       "    <geom name=\"floor\" type=\"plane\" pos=\"0 0 {:.6f}\" size=\"0 0 0.05\" friction=\"{} "

@@ -57,6 +57,10 @@ inline constexpr double kMaxCourseLengthM = 30.0;  ///< [choose] sum of the sect
 inline constexpr double kCourseRunOutM = 1.5;      ///< flat ground after the last section
 inline constexpr double kCourseLeadInM = 3.0;      ///< flat ground before x = 0 (start area)
 inline constexpr double kCourseFloorDepthM = 0.3;  ///< gap floor below the ground (SPEC §6)
+/// Width of every section [choose: wider than the scenarios' 1 m: a start heading of up to 5°
+/// (start.hpp) carries the robot 0.6 m sideways over 7 m of course; at 1 m it walked off the
+/// side of `mixed` (seed 1, 0.53 m drift at x = 3.2 m)].
+inline constexpr double kCourseWidthM = 3.0;
 /// Time limit = base + per metre × course end [choose: the slowest gait, wave, walks ≈ 2 cm/s
 /// on rough sections; 60 s/m leaves it 1.2× that, plus the time to walk onto the course].
 inline constexpr double kCourseBaseTimeS = 30.0;
