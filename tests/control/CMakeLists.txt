@@ -6,3 +6,9 @@ neurohex_add_test(control_tests
 neurohex_add_test(control_soak_tests
   SOURCES test_soak.cpp
   LIBS neurohex_control)
+
+neurohex_add_test(control_gait_selector_tests
+  SOURCES test_gait_selector.cpp
+  LIBS neurohex_control)
+target_compile_definitions(control_gait_selector_tests PRIVATE
+  NEUROHEX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -1,5 +1,5 @@
 neurohex_add_test(test_experiment
-  SOURCES test_walking.cpp test_runner.cpp test_faults_run.cpp test_training.cpp test_weights_sensor_check.cpp
+  SOURCES test_walking.cpp test_runner.cpp test_faults_run.cpp test_training.cpp test_weights_sensor_check.cpp test_course.cpp
   LIBS neurohex_experiment)
 neurohex_add_test(test_cli_run
   SOURCES test_cli_run.cpp
