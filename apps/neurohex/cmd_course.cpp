@@ -1,6 +1,7 @@
 /// `neurohex course`: auto against each fixed gait and the oracle on one course.
 ///   neurohex course --course FILE|PRESET [--seeds K] [--seed S] [--weights FILE] [--json]
-///                   [--variants auto,oracle,wave,…] [--threads N] [--overview FILE.png]
+///                   [--variants auto,oracle,wave,…] [--threads N]
+///   neurohex course --course FILE|PRESET --overview FILE.png   (a picture, no runs)
 /// Exit 0 = compared, 2 = bad input.
 #include <fmt/format.h>
 
@@ -66,11 +67,13 @@ void run(const CourseArgs& a) {
   }
   if (!a.variants.empty()) c.variants = a.variants;
   c.threads = a.threads;
-  c.validate("course");
-  if (!a.overview.empty()) {
+  if (!a.overview.empty()) {  // a picture of the course, no runs (the World validates it)
     write_overview(c.base, a.overview);
     fmt::print(stderr, "wrote {}\n", a.overview);
+    set_exit_code(kExitOk);
+    return;
   }
+  c.validate("course");
   experiment::warn_on_weights_sensor_mismatch(c.base.weights, c.base.world.sensors);
   const auto results = experiment::compare_course(c);
   if (a.json) {
@@ -101,7 +104,8 @@ Registration reg{[](CLI::App& app) {
                   "auto, oracle and gait names (default: auto oracle wave tetrapod caterpillar)")
       ->delimiter(',');
   sub->add_option("--threads", a->threads, "runs at once (default 2)")->check(CLI::Range(1, 64));
-  sub->add_option("--overview", a->overview, "also render the whole course (seed's fields) as PNG");
+  sub->add_option("--overview", a->overview,
+                  "only render the whole course (the first seed's fields) as PNG");
   sub->add_flag("--json", a->json, "print the result as JSON keyed by variant");
   sub->callback([a] { run(*a); });
 }};

@@ -424,7 +424,7 @@ Course load_course(const std::string& name_or_path) {
     return c;
   }
   if (name_or_path.find('.') == std::string::npos && name_or_path.find('/') == std::string::npos) {
-    throw InputError(fmt::format("--course '{}' is neither a preset ({}) nor a .yaml file",
+    throw InputError(fmt::format("course '{}' is neither a preset ({}) nor a .yaml file",
                                  printable(name_or_path), fmt::join(kPresets, ", ")));
   }
   return parse_course(read_text_file(name_or_path), name_or_path);

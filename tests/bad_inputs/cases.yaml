@@ -24,7 +24,7 @@ cases:
     about: no sub-command at all
     argv: []
     exit: 2
-    stderr: "neurohex: give a command: fm, gait, limits, reproduce, run, sweep, train"
+    stderr: "neurohex: give a command: course, fm, gait, limits, reproduce, run, sweep, train"
   - id: unknown-subcommand
     about: a sub-command that does not exist
     argv: [fly]
@@ -863,3 +863,67 @@ cases:
     argv: [sweep, merge, sw, --out, file.txt/merged]
     exit: 2
     stderr: "--out file.txt/merged: cannot create the folder"
+
+  # ---- courses (run --scenario course, neurohex course) -----------------------------------
+  - id: run-course-without-scenario
+    about: --course with another scenario
+    argv: [run, --scenario, flat, --course, mixed, --no-adaptation, --steps, "2", --out, out]
+    exit: 2
+    stderr: "--course: run.world.terrain: course = 'mixed' is only used by --scenario course"
+  - id: run-course-scenario-without-course
+    about: --scenario course without --course
+    argv: [run, --scenario, course, --no-adaptation, --steps, "2", --out, out]
+    exit: 2
+    stderr: "the course scenario needs a course: --course FILE.yaml or a preset (mixed, hills)"
+  - id: course-unknown-preset
+    about: a course name that is neither a preset nor a file
+    argv: [run, --scenario, course, --course, moon, --no-adaptation, --steps, "2", --out, out]
+    exit: 2
+    stderr: "'moon' is neither a preset (mixed, hills) nor a .yaml file"
+  - id: course-unknown-kind
+    about: a section kind that does not exist
+    setup:
+      - {write: c.yaml, text: "sections:\n  - {kind: flat, length_m: 1}\n  - {kind: lava, length_m: 1}\n"}
+    argv: [run, --scenario, course, --course, c.yaml, --no-adaptation, --steps, "2", --out, out]
+    exit: 2
+    stderr: "c.yaml:3: sections[1]: kind = 'lava' is not a section kind; valid: flat, uneven, gap, obstacle, stairs, slope"
+  - id: course-missing-size
+    about: a gap without its width
+    setup:
+      - {write: c.yaml, text: "sections:\n  - {kind: gap}\n"}
+    argv: [run, --scenario, course, --course, c.yaml, --no-adaptation, --steps, "2", --out, out]
+    exit: 2
+    stderr: "c.yaml:2: sections[0]: a gap section needs 'width_m'"
+  - id: course-non-positive-size
+    about: an obstacle of height 0
+    setup:
+      - {write: c.yaml, text: "sections:\n  - {kind: obstacle, height_m: 0, depth_m: 0.3}\n"}
+    argv: [run, --scenario, course, --course, c.yaml, --no-adaptation, --steps, "2", --out, out]
+    exit: 2
+    stderr: "height_m"
+  - id: course-unknown-key
+    about: a key a section kind does not have
+    setup:
+      - {write: c.yaml, text: "sections:\n  - {kind: flat, length_m: 1, relief_m: 0.1}\n"}
+    argv: [run, --scenario, course, --course, c.yaml, --no-adaptation, --steps, "2", --out, out]
+    exit: 2
+    stderr: "unknown key 'relief_m' for a flat section; allowed: kind, length_m"
+  - id: course-no-sections
+    about: a course file with an empty section list
+    setup:
+      - {write: c.yaml, text: "sections: []\n"}
+    argv: [run, --scenario, course, --course, c.yaml, --no-adaptation, --steps, "2", --out, out]
+    exit: 2
+    stderr: "'sections' must be a list of at least one section"
+  - id: course-too-long
+    about: a course longer than the 30 m maximum
+    setup:
+      - {write: c.yaml, text: "sections:\n  - {kind: flat, length_m: 9}\n  - {kind: flat, length_m: 9}\n  - {kind: flat, length_m: 9}\n  - {kind: flat, length_m: 9}\n"}
+    argv: [run, --scenario, course, --course, c.yaml, --no-adaptation, --steps, "2", --out, out]
+    exit: 2
+    stderr: "total length (m) = 36 is outside the allowed range [0, 30]"
+  - id: course-command-without-course
+    about: neurohex course without --course
+    argv: [course, --seed, "1"]
+    exit: 2
+    stderr: "--course is required"
