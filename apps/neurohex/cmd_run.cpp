@@ -56,6 +56,7 @@ struct RunOptionsCli {
   bool keep_going = false;
   std::optional<double> gap_width, gap_depth, obstacle_height, stairs_rise, stairs_tread, relief;
   std::optional<int> stairs_steps;
+  std::string course;
 };
 
 /// Validates the terrain sizes alone, so that an error names where the size came from.
@@ -128,6 +129,7 @@ experiment::RunConfig build_config(const RunOptionsCli& o) {
   c.world.changes.insert(c.world.changes.end(), o.changes.begin(), o.changes.end());
   apply_ablation_options(o, c);
   apply_terrain_options(o, c);
+  if (!o.course.empty()) c.world.terrain.course = o.course;
   c.validate(o.config.empty() ? "run" : o.config);
   return c;
 }
@@ -206,11 +208,12 @@ Registration reg{[](CLI::App& app) {
   auto o = std::make_shared<RunOptionsCli>();
   auto* sub =
       app.add_subcommand("run", "Run one scenario (flat, gap, obstacle, stairs, uneven) in MuJoCo");
-  sub->add_option("--scenario", o->scenario,
-                  "flat | gap | obstacle | stairs | uneven (default: flat, or the config's)");
   sub->add_option(
-      "--gait", o->gait,
-      "wave | tetrapod | caterpillar | tripod (default: the scenario's, docs/model.md §6)");
+      "--scenario", o->scenario,
+      "flat | gap | obstacle | stairs | uneven | course (default: flat, or the config's)");
+  sub->add_option("--gait", o->gait,
+                  "wave | tetrapod | caterpillar | tripod | auto (the behaviour selector, "
+                  "docs/course.md) (default: the scenario's, docs/model.md §6)");
   sub->add_option("--steps", o->steps, "control steps (default: the scenario's time limit)")
       ->check(CLI::Range(1LL, 10'000'000LL));
   sub->add_option("--seed", o->seed, "run seed: start pose, sensor noise, height field")
@@ -259,6 +262,8 @@ Registration reg{[](CLI::App& app) {
   sub->add_option("--stairs-rise", o->stairs_rise, "rise per step in m, (0, 0.3] (default 0.06)");
   sub->add_option("--stairs-tread", o->stairs_tread, "tread in m (default 0.25)");
   sub->add_option("--relief", o->relief, "uneven relief ± m, [0, 0.2] (default 0.03)");
+  sub->add_option("--course", o->course,
+                  "--scenario course only: a preset (mixed, hills) or a course YAML file");
   sub->callback([o] { run(*o); });
 }};
 

@@ -9,6 +9,7 @@ add_library(neurohex_control
   fault_monitor.cpp
   weights_file.cpp
   ablation.cpp
-  novelty_gate.cpp)
+  novelty_gate.cpp
+  gait_selector.cpp)
 target_link_libraries(neurohex_control PUBLIC neurohex_core neurohex_cpg neurohex_reservoir)
 target_link_libraries(neurohex_control PRIVATE nlohmann_json::nlohmann_json)

@@ -16,7 +16,10 @@ add_library(neurohex_experiment
   limits.cpp
   parallel.cpp
   weight_log.cpp
-  adapt.cpp)
+  adapt.cpp
+  course_summary.cpp
+  course_agents.cpp
+  course.cpp)
 target_link_libraries(neurohex_experiment
   PUBLIC neurohex_core neurohex_sim neurohex_cpg neurohex_control neurohex_render
          nlohmann_json::nlohmann_json)

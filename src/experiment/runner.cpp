@@ -10,6 +10,8 @@
 #include "neurohex/core/error.hpp"
 #include "neurohex/experiment/adaptive_agent.hpp"
 #include "neurohex/experiment/episode.hpp"
+#include "neurohex/experiment/course.hpp"
+#include "neurohex/experiment/course_agents.hpp"
 #include "neurohex/experiment/progress.hpp"
 #include "neurohex/experiment/series_log.hpp"
 
@@ -52,6 +54,9 @@ Json terrain_json(const RunConfig& c, const sim::TerrainLayout& l) {
       j["relief_m"] = t.uneven_relief_m;
       j["patch_length_m"] = t.uneven_length_m;
       j["cell_m"] = t.uneven_cell_m;
+      break;
+    case sim::TerrainKind::Course:
+      j["course"] = t.course;  // the sections: course_summary (experiment/course.hpp)
       break;
   }
   return j;
@@ -119,6 +124,7 @@ Json summary_json(const RunConfig& c, const RunResult& r) {
 }  // namespace
 
 std::unique_ptr<Agent> make_agent(const RunConfig& config) {
+  if (config.gait == kAutoGait) return make_auto_agent(config);  // course_agents.hpp
   const cpg::Gait gait = config.resolved_gait();
   if (!config.agent.ablation.adaptation && config.weights.empty() && !config.learn_online) {
     CpgAgentParams p;  // the pure CPG; with weights the forward models also run (fm_nrmse)
@@ -158,6 +164,7 @@ RunResult run_scenario(const RunConfig& config, Agent& agent, const RunOptions& 
   RunResult r;
   r.layout = world.layout();
   r.mass_kg = world.mass_kg();
+  CourseSummary course(config);  // section pass times; nothing for other scenarios
   SeriesLog log(options.record_series ? steps : 0, &agent);
   ProgressBar bar(fmt::format("{} {}", sim::terrain_name(config.scenario),
                               cpg::gait_name(config.resolved_gait())),
@@ -173,6 +180,7 @@ RunResult run_scenario(const RunConfig& config, Agent& agent, const RunOptions& 
     if (options.observer) options.observer->on_step(world, 0);
     for (long t = 1; t <= steps; ++t) {
       const EpisodeStep& s = episode.step();
+      course.observe(s.pose, episode.frame().time_s);
       if (options.record_series) {
         log.add({t, s.command, episode.frame(), s.report.stance, s.pose, s.report.steering},
                 &agent);
@@ -202,6 +210,7 @@ RunResult run_scenario(const RunConfig& config, Agent& agent, const RunOptions& 
   r.series_csv = log.text();
   r.series = log.series();
   r.summary = summary_json(config, r);
+  course.add_summary(r.summary);
   agent.add_summary(r.summary);
   if (options.observer) options.observer->add_summary(r.summary);
   return r;

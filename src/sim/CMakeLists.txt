@@ -8,5 +8,6 @@ add_library(neurohex_sim
   world.cpp
   faults.cpp
   changes.cpp
-  success.cpp)
+  success.cpp
+  course.cpp)
 target_link_libraries(neurohex_sim PUBLIC neurohex_core mujoco::mujoco)
