@@ -10,5 +10,5 @@ foreach(layer reservoir cpg sim render control experiment sweep)
   endif()
 endforeach()
 if(TARGET bench_sim)
-  target_link_libraries(bench_sim PRIVATE neurohex_cpg neurohex_experiment)  # CPG loop, SPEC gaits
+  target_link_libraries(bench_sim PRIVATE neurohex_cpg neurohex_experiment)  # CPG loop, default gait
 endif()

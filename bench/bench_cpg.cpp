@@ -1,4 +1,4 @@
-// One control step of the whole CPG layer (issue 3 target: ≤ 1 µs).
+// One control step of the whole CPG layer (target: ≤ 1 µs).
 #include <benchmark/benchmark.h>
 
 #include "neurohex/cpg/cpg.hpp"

@@ -18,7 +18,7 @@ or many, share it:
 Objective: the median held-out NRMSE of `neurohex fm eval` (train online on the first 80 %,
 freeze, score the rest) over --seeds seeds on the real recordings; lower is better.
 Creating the study first matters with SQLite: two workers that both create a new study race
-and one crashes (/work/shared/SLURM.md).
+and one crashes (measured on our Slurm test cluster).
 """
 
 import argparse

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Train a reservoir forward model on the real AMOS-II recordings and plot it (notebook style).
 
-The recordings (../shared/data/amos2-tetrapod-ctr-footcontact, see its README.md) pair the CTr
+The recordings ($NEUROHEX_DATA_DIR/amos2-tetrapod-ctr-footcontact, see its README.md) pair the CTr
 motor signal of one leg (input) with its preprocessed foot-contact signal (target), tetrapod
 gait, 27 Hz. This script does what `neurohex fm eval` does, step by step from Python, and plots
 the held-out prediction:

@@ -1,5 +1,5 @@
 /// `neurohex limits`: the widest gap / highest obstacle crossed on every one of K seeds, for the
-/// full system and one ablation (issue 5).
+/// full system and one ablation.
 ///   neurohex limits --scenario gap|obstacle --weights W.json [--seeds K]
 ///                   [--ablation full|pure_cpg|no_reflexes|no_backbone|template] [--json]
 ///                   [--min M] [--max M] [--resolution M] [--threads N]

@@ -1,4 +1,4 @@
-/// `neurohex run`: one scenario of SPEC §6 in the MuJoCo world, with the adaptive controller
+/// `neurohex run`: one scenario of model.md §6 in the MuJoCo world, with the adaptive controller
 /// (trained forward models from --weights) or an ablation of it.
 ///   neurohex run --scenario NAME [--gait NAME] [--steps N] [--seed S] [--config FILE]
 ///                [--weights FILE] [--learn] [--no-adaptation] [--ablate reflexes|backbone]…

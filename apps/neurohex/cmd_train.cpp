@@ -1,4 +1,4 @@
-// neurohex train: learn the six forward models on flat ground (SPEC §3.4) and save them.
+// neurohex train: learn the six forward models on flat ground (model.md §3.4) and save them.
 #include <fmt/format.h>
 
 #include <filesystem>

@@ -3,7 +3,7 @@
 /// The shared vocabulary of every layer: legs, joints, the sensor frame the controller reads
 /// and the motor command it writes. Nothing here knows whether the robot is simulated.
 ///
-/// ## Joint conventions (SPEC §2.7, measured to walk; one place for the whole project)
+/// ## Joint conventions (model.md §2.7, measured to walk; one place for the whole project)
 /// Angles are in radians in the robot's joint frame. Axes are mirrored left/right, so an angle
 /// means the same on both sides. Zero pose: every leg segment points straight out sideways,
 /// horizontal.
@@ -90,7 +90,7 @@ struct MotorCommand {
   std::array<double, kJointCount> target_rad{};
 };
 
-/// The control rate of the real AMOS-II and of this project (SPEC: one step = 1/27 s).
+/// The control rate of the real AMOS-II and of this project (docs/model.md: one step = 1/27 s).
 inline constexpr double kControlRateHz = 27.0;
 inline constexpr double kControlStepS = 1.0 / kControlRateHz;
 

@@ -1,4 +1,4 @@
-/// neurohex.Controller: the adaptive controller of SPEC §5 from a sensor array/dict to 19 joint
+/// neurohex.Controller: the adaptive controller of model.md §5 from a sensor array/dict to 19 joint
 /// targets.
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -101,7 +101,7 @@ PyController::PyController(const control::ControllerParams& params, cpg::Gait ga
 
 void bind_controller(py::module_& m) {
   py::class_<PyController, std::shared_ptr<PyController>>(
-      m, "Controller", R"(The adaptive controller (SPEC §5): CPG + six reservoir forward models +
+      m, "Controller", R"(The adaptive controller (model.md §5): CPG + six reservoir forward models +
 reflexes + backbone control, one step per 1/27 s.
 
 Controller(gait="tetrapod", seed=1, weights=None, params=None, adaptation=None, learning=None)

@@ -1,4 +1,4 @@
-/// neurohex.Cpg: the pure CPG of SPEC §2 (cpg::Cpg), from MI (a gait) and the measured yaw to
+/// neurohex.Cpg: the pure CPG of model.md §2 (cpg::Cpg), from MI (a gait) and the measured yaw to
 /// 19 joint targets.
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -74,9 +74,9 @@ void bind_cpg(py::module_& m) {
   m.attr("GAITS") = gaits;
   m.def(
       "gait_mi", [](const std::string& gait) { return cpg::gait_mi(cpg::parse_gait(gait)); },
-      py::arg("gait"), "MI of a gait preset (SPEC §2.2).");
+      py::arg("gait"), "MI of a gait preset (model.md §2.2).");
 
-  py::class_<PyCpg>(m, "Cpg", R"(The CPG of SPEC §2: MI → 19 joint targets (radians).
+  py::class_<PyCpg>(m, "Cpg", R"(The CPG of model.md §2: MI → 19 joint targets (radians).
 
 Cpg(gait="wave", mi=None, params=None): mi overrides the gait's preset; params is a nested
 dict of cpg::CpgParams keys (the `cpg:` section of a config file).)")

@@ -110,12 +110,12 @@ py::array_t<std::uint8_t> render_image(Env& env) {
   return out;
 }
 
-const char* kEnvDoc = R"(The simulated AMOS-II on a SPEC §6 terrain, Gymnasium style.
+const char* kEnvDoc = R"(The simulated AMOS-II on a model.md §6 terrain, Gymnasium style.
 
 Env(scenario="flat", gait=None, seed=0, controller=None, world=None, render_width=320,
     render_height=240, camera=None, **terrain)
   scenario:   flat, gap, obstacle, stairs, uneven
-  gait:       wave, tetrapod, caterpillar, tripod (default: the scenario's, SPEC §6); used by
+  gait:       wave, tetrapod, caterpillar, tripod (default: the scenario's, model.md §6); used by
               the built-in controller
   controller: None (Python acts), "cpg" (pure CPG), "adaptive" (fresh adaptive controller,
               learning online) or a neurohex.Controller; step() without action lets it act

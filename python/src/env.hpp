@@ -9,7 +9,7 @@
 ///  - step(action) advances one control step (1/27 s) toward 19 joint targets, or, with no
 ///    action, toward what the built-in controller commands for the current observation;
 ///  - reward = forward progress of the rear segment's CoM along world x during the step (m);
-///  - terminated = success (SPEC §6, sim/success.hpp), a flip (up axis z < 0.5) or an
+///  - terminated = success (model.md §6, sim/success.hpp), a flip (up axis z < 0.5) or an
 ///    instability (sim::SimulationError, caught; its message is kept in metrics().failure);
 ///  - truncated = the scenario's time limit (TerrainLayout::time_limit_s) reached without
 ///    terminating.
@@ -29,7 +29,7 @@
 
 namespace neurohex::python {
 
-/// The run summary so far (the metrics of issue 4 plus the SPEC §6 verdict).
+/// The run summary so far (the metrics plus the model.md §6 verdict).
 struct EpisodeMetrics {
   double distance_m = 0.0;                  ///< rear CoM x progress since reset
   double lateral_drift_m = 0.0;             ///< rear CoM y change since reset

@@ -18,7 +18,7 @@ FM_DATA = DATA_DIR / "amos2-tetrapod-ctr-footcontact"
 @pytest.fixture(scope="session")
 def fm_data():
     if not (FM_DATA / "InputData_4000.txt").exists():
-        # Like the C++ real-data tests: a visible skip where shared/data is absent (CI has it).
+        # Like the C++ real-data tests: a visible skip where $NEUROHEX_DATA_DIR is absent (CI has it).
         pytest.skip(f"SKIPPED: real data missing: {FM_DATA} (set NEUROHEX_DATA_DIR)")
     return FM_DATA
 

@@ -12,7 +12,7 @@
 namespace neurohex::control {
 
 namespace {
-/// Extra delay of every TC line (steps) [SPEC §2.7: 2–3 steps give a clean swing; 3 measured].
+/// Extra delay of every TC line (steps) [model.md §2.7: 2–3 steps give a clean swing; 3 measured].
 constexpr int kRobotTcExtraDelay = 3;
 
 constexpr std::array<std::pair<BackboneMode, std::string_view>, 3> kBackboneNames = {

@@ -14,7 +14,7 @@ constexpr std::array<std::pair<Gait, std::string_view>, 4> kGaitNames = {{
     {Gait::Tripod, "tripod"},
 }};
 
-/// SPEC §2.2 presets.
+/// model.md §2.2 presets.
 constexpr std::array<double, 4> kGaitMi = {0.04, 0.06, 0.09, 0.18};
 
 }  // namespace

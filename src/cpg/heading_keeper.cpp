@@ -10,7 +10,7 @@
 namespace neurohex::cpg {
 
 namespace {
-constexpr double kSteerMin = -1.0;  ///< VRN input range (SPEC §2.5: clip)
+constexpr double kSteerMin = -1.0;  ///< VRN input range (model.md §2.5: clip)
 constexpr double kSteerMax = 1.0;
 /// The integral term never asks for more than the whole steering span (anti-wind-up).
 constexpr double kMaxIntegralCorrection = kSteerMax - kSteerMin;

@@ -38,7 +38,7 @@ const LegRanges& WalkingRanges::at(int position) const {
 }
 
 StancePosture StancePosture::high() {
-  // SPEC §2.7: CTr stance 20° instead of 45° (top of swing unchanged), FTi −105…−95°.
+  // model.md §2.7: CTr stance 20° instead of 45° (top of swing unchanged), FTi −105…−95°.
   constexpr double kCtrStanceDrop = 20.0 - 45.0;
   constexpr double kFtiRaise = -105.0 - -130.0;
   StancePosture p;

@@ -138,8 +138,8 @@ void apply_ablation(AblationKind kind, RunConfig& config) {
 LimitSearchParams LimitsConfig::defaults_for(sim::TerrainKind scenario) {
   LimitSearchParams p;
   if (scenario == sim::TerrainKind::Obstacle) {
-    p.lo = 0.01;  // issue 5
-    p.hi = 0.30;  // issue 5
+    p.lo = 0.01;
+    p.hi = 0.30;
   }
   return p;
 }

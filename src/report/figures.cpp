@@ -107,7 +107,7 @@ std::vector<Figure> figures_of(const Results& r) {
     if (run.error) continue;
     const auto name = sim::terrain_name(run.scenario);
     f.push_back({fmt::format("fig7_{}", name), "fig7", fig7_csv(run),
-                 fmt::format("Fig. 7: the {} run (adaptive, its SPEC gait) at four moments up to "
+                 fmt::format("Fig. 7: the {} run (adaptive, its default gait) at four moments up to "
                              "success or the time limit.",
                              name)});
   }

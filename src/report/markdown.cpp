@@ -76,8 +76,8 @@ std::string render_report(const Results& r, const ReproduceSettings& s,
   std::sort(sorted.begin(), sorted.end(),
             [](const auto& a, const auto& b) { return a.name < b.name; });
   for (const auto& f : sorted) t += f.markdown + "\n";
-  t += "## Ablations (SPEC §7 a–d)\n\nDefault terrain of each scenario, learning off, each "
-       "scenario's SPEC gait. Per-run rows: [ablations.csv](ablations.csv).\n\n" +
+  t += "## Ablations (model.md §7 a–d)\n\nDefault terrain of each scenario, learning off, each "
+       "scenario's default gait. Per-run rows: [ablations.csv](ablations.csv).\n\n" +
        ablation_table(r);
   t += "\n## Gait × scenario (full system)\n\nSuccesses and mean time to success. Rows: "
        "[gait_matrix.csv](gait_matrix.csv).\n\n" +

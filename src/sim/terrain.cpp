@@ -24,7 +24,7 @@ constexpr std::array<std::pair<TerrainKind, std::string_view>, 6> kTerrainNames 
     {TerrainKind::Course, "course"},
 }};
 
-// SPEC §6 time limits and success margins.
+// model.md §6 time limits and success margins.
 constexpr double kFlatTimeLimitS = 30.0;  // the issue's 810-step flat walk
 constexpr double kGapTimeLimitS = 60.0;
 constexpr double kClimbTimeLimitS = 120.0;
@@ -33,7 +33,7 @@ constexpr double kObstacleMarginM = 0.2;
 constexpr double kStairsMarginM = 0.2;
 constexpr double kUnevenMarginM = 0.3;
 
-// Bad-input bounds (issue 4: gap width in [0, 1] m, obstacle height > 0, stairs ≥ 1 step).
+// Bad-input bounds (gap width in [0, 1] m, obstacle height > 0, stairs ≥ 1 step).
 constexpr double kMaxGapWidthM = 1.0;
 constexpr double kMaxObstacleHeightM = 0.5;
 constexpr int kMaxStairsSteps = 20;

@@ -1,4 +1,4 @@
-# Bad inputs to the `neurohex` CLI and what they must get (issue 8).
+# Bad inputs to the `neurohex` CLI and what they must get.
 #
 # Each case runs `neurohex ARGV` in a fresh, empty folder (so file names are relative) after
 # its `setup` steps, and must exit with `exit` (2 = bad input; never 1, never a signal), write
@@ -19,7 +19,7 @@
 #   {json_remove: NAME, from: SRC, pointer: /a} SRC without the member at the pointer
 #   {fifo: NAME}                                a FIFO (named pipe); must still be one after
 #   {symlink: NAME, to: TARGET}                 a symbolic link (may dangle); must still be one
-# In argv and setup, {data} is the folder of the AMOS-II recordings (shared/data/amos2-...).
+# In argv and setup, {data} is the folder of the AMOS-II recordings ($NEUROHEX_DATA_DIR/amos2-...).
 cases:
   # ---- the command line itself ------------------------------------------------------------
   - id: no-subcommand

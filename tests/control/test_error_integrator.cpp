@@ -48,7 +48,7 @@ TEST(ErrorIntegrator, NegativeOnlyElevationIgnoresSmallPositiveErrors) {
   EXPECT_EQ(s.elevation, 0.0);
   p.elevation_rule = ElevationRule::Reference;
   for (int i = 0; i < 12; ++i) error_integrator_step(p, s, {false, 0.06, 0.04});
-  EXPECT_NEAR(s.elevation, 0.72, 1e-12);  // the [ref] rule's false trigger the SPEC warns of
+  EXPECT_NEAR(s.elevation, 0.72, 1e-12);  // the [ref] rule's false trigger docs/model.md warns of
 }
 
 TEST(ErrorIntegrator, HitInSwingElevatesAndStanceResets) {

@@ -1,4 +1,4 @@
-// Fault detection (issue 8): the monitor flags broken sensors and servos, and the controller
+// Fault detection: the monitor flags broken sensors and servos, and the controller
 // never emits NaN or an out-of-range command whatever its sensors say.
 #include "neurohex/control/fault_monitor.hpp"
 
@@ -16,7 +16,7 @@
 namespace neurohex::control {
 namespace {
 
-constexpr double kNoiseSigma = 0.02;  // SPEC §6 sensor noise
+constexpr double kNoiseSigma = 0.02;  // model.md §6 sensor noise
 constexpr int kLag = 2;               // feet load 2 steps after the CPG says stance
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 const double kInf = std::numeric_limits<double>::infinity();
@@ -49,7 +49,7 @@ class SyntheticRobot {
 using Corrupt = std::function<void(SensorFrame&, long)>;
 
 struct Outcome {
-  bool commands_ok = true;  ///< every command finite and inside the SPEC limits
+  bool commands_ok = true;  ///< every command finite and inside the model limits
   bool telemetry_finite = true;
 };
 

@@ -1,6 +1,6 @@
-// Numerical soak (issue 8): 10⁶ control steps of the full controller with learning on, fed
-// recorded foot signals (shared/data), synthetic ones, long constant stretches and non-finite
-// bursts, with a gait change every 10⁵ steps. Every command stays finite and inside the SPEC
+// Numerical soak: 10⁶ control steps of the full controller with learning on, fed
+// recorded foot signals ($NEUROHEX_DATA_DIR), synthetic ones, long constant stretches and non-finite
+// bursts, with a gait change every 10⁵ steps. Every command stays finite and inside docs/model.md
 // joint limits, every prediction stays bounded, and each RLS ρ stays symmetric positive
 // definite.
 #include <gtest/gtest.h>
@@ -23,7 +23,7 @@
 namespace neurohex::control {
 namespace {
 
-constexpr long kSteps = 1'000'000;  // issue 8
+constexpr long kSteps = 1'000'000;
 constexpr long kSegment = 50'000;   // one kind of input per segment
 constexpr long kGaitSteps = 100'000;
 constexpr long kCheckEvery = 10'000;  // ρ check (an eigen-decomposition per leg)

@@ -74,7 +74,7 @@ TEST(HeadingKeeper, ZeroIntegralGainIsTheSpecKeeperAndBadGainsAreRefused) {
 /// Peak-to-peak of a leg's TC and FTi signals in steady walking at a constant yaw error.
 std::pair<double, double> spans(double yaw, Leg leg) {
   CpgParams params;
-  params.heading.tetrapod = HeadingGains{};  // the SPEC's P keeper (4.5)
+  params.heading.tetrapod = HeadingGains{};  // the model's P keeper (4.5)
   Cpg cpg(params, 0.06);
   CpgInput in;
   in.mi = 0.06;

@@ -15,7 +15,7 @@ TEST(DelayLine, ReturnsValuesPushedDStepsAgoAndTheFillBefore) {
   EXPECT_EQ(line.at(7), 12.0);
 }
 
-// Every leg's signals are the R3 premotor signals read through the SPEC §2.6 delays.
+// Every leg's signals are the R3 premotor signals read through the model.md §2.6 delays.
 TEST(LegCoordination, LegsReadR3SignalsAtTheirDelays) {
   const CpgParams params;
   Cpg cpg(params, 0.06);

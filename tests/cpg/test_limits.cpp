@@ -11,7 +11,7 @@ namespace {
 
 using testing::kDeg;
 using testing::spec_limit;
-constexpr long long kSteps = 100000;  // issue 3: 10^5 steps per preset
+constexpr long long kSteps = 100000;  // 10^5 steps per preset
 
 void expect_within_limits(const CpgOutput& out, long long t) {
   for (int j = 0; j < kJointCount; ++j) {
@@ -41,7 +41,7 @@ TEST_P(Limits, PureCpgStaysInsideTheJointLimits) {
   }
 }
 
-// Reflex offsets at their extremes (SPEC §4: searching up to 500·5·0.5°; §5.1 gap shifts),
+// Reflex offsets at their extremes (model.md §4: searching up to 500·5·0.5°; §5.1 gap shifts),
 // random flags and BJ commands, with the high stance posture: still inside the limits.
 TEST_P(Limits, ExtremeOffsetsStayInsideTheJointLimits) {
   const double mi = gait_mi(GetParam());

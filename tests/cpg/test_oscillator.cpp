@@ -11,7 +11,7 @@ namespace {
 
 struct PeriodCase {
   double mi;
-  double period;  // SPEC §2.1 table and issue 3 (0.07, 0.12)
+  double period;  // model.md §2.1 table (0.07, 0.12)
 };
 
 class OscillatorPeriod : public ::testing::TestWithParam<PeriodCase> {};

@@ -1,5 +1,5 @@
 // `neurohex run` end to end: output files, --json, snapshots, and exit 2 (before simulating)
-// for every kind of bad input of issue 4.
+// for every kind of bad input.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 

@@ -1,4 +1,4 @@
-// Injected faults in closed loop (issue 8): the run goes on, every command stays finite, and
+// Injected faults in closed loop: the run goes on, every command stays finite, and
 // the summary names the faulty legs and sensors; a healthy run flags nothing.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Limits (issue 5): the search on fake predicates (monotonic and not), the ablation names, and
+// Limits: the search on fake predicates (monotonic and not), the ablation names, and
 // `neurohex limits` end to end on a tiny range plus its bad inputs (exit 2).
 #include <gtest/gtest.h>
 #include <sys/wait.h>

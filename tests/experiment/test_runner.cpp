@@ -51,7 +51,7 @@ TEST(Runner, SummaryHasEveryFieldWithItsJsonType) {
     EXPECT_TRUE(s.at("robot").at(key).is_number()) << key;
   }
   EXPECT_EQ(s.at("scenario"), "gap");
-  EXPECT_EQ(s.at("gait"), "caterpillar") << "SPEC §6 gait of the gap";
+  EXPECT_EQ(s.at("gait"), "caterpillar") << "model.md §6 gait of the gap";
   EXPECT_EQ(s.at("steps"), 60);
   EXPECT_NEAR(s.at("sim_time_s").get<double>(), 60 * kControlStepS, 1e-9);
   EXPECT_NEAR(s.at("robot").at("mass_kg").get<double>(), 7.8, 1e-9);

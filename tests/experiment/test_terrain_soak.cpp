@@ -1,4 +1,4 @@
-// Terrain soak (issue 8): 10⁵ control steps (62 min simulated) on each terrain with the full
+// Terrain soak: 10⁵ control steps (62 min simulated) on each terrain with the full
 // controller learning online from fresh reservoirs: the simulation never becomes unstable,
 // the controller never throws, and the forward models stay finite. Walking off a platform's end
 // or flipping is allowed: the test is about numerics, not about the scenario. Label "soak"
@@ -15,7 +15,7 @@
 namespace neurohex::experiment {
 namespace {
 
-constexpr long long kSteps = 100'000;  // issue 8
+constexpr long long kSteps = 100'000;
 
 class TerrainSoak : public ::testing::TestWithParam<sim::TerrainKind> {};
 
@@ -24,7 +24,7 @@ TEST_P(TerrainSoak, HundredThousandLearningStepsStayStable) {
   config.scenario = GetParam();
   config.steps = kSteps;
   config.seed = 4;
-  // Flat's SPEC gait (tripod) has no trained output; walk it with tetrapod.
+  // Flat's default gait (tripod) has no trained output; walk it with tetrapod.
   if (!control::gait_output(config.resolved_gait())) config.gait = "tetrapod";
   config.learn_online = true;
   const std::unique_ptr<Agent> base = make_agent(config);

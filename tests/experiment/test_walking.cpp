@@ -25,7 +25,7 @@ const RunResult& flat_run(const std::string& gait) {
     c.gait = gait;
     c.steps = kSteps;
     c.seed = 7;
-    c.agent.ablation.adaptation = false;  // the pure CPG (issue 4)
+    c.agent.ablation.adaptation = false;  // the pure CPG
     RunOptions o;
     o.record_series = false;
     o.agreement_max_lag = kMaxLag;

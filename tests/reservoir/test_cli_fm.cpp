@@ -1,4 +1,4 @@
-// `neurohex fm` through the real executable: success paths and every bad input of issue 2 §5
+// `neurohex fm` through the real executable: success paths and every bad input of.
 // (exit code 2 and one message naming the file, line or key and the allowed range).
 #include <gtest/gtest.h>
 #include <sys/wait.h>

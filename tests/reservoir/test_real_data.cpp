@@ -1,4 +1,4 @@
-// Real AMOS-II recordings (shared/data/amos2-tetrapod-ctr-footcontact): issue 2, section 4.
+// Real AMOS-II recordings ($NEUROHEX_DATA_DIR/amos2-tetrapod-ctr-footcontact).
 #include <gtest/gtest.h>
 
 #include <algorithm>

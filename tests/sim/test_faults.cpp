@@ -1,4 +1,4 @@
-// Fault injection in the simulated robot (issue 8): what each configured fault does to the
+// Fault injection in the simulated robot: what each configured fault does to the
 // sensor frame and to the servos, and the clear errors for a bad fault config.
 #include "neurohex/sim/faults.hpp"
 

@@ -1,4 +1,4 @@
-// The compiled robot model: mass, joint limits, actuator limits, SPEC conventions, validation.
+// The compiled robot model: mass, joint limits, actuator limits, model conventions, validation.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,7 +13,7 @@ TEST(Model, TotalMassMatchesSpec) {
   World world(WorldParams{});
   const RobotParams r;
   EXPECT_NEAR(world.mass_kg(), r.total_mass_kg(), 1e-9);
-  // SPEC §1: trunk 3.0 kg + 6 legs × (4 × 0.19 + 0.04) kg.
+  // model.md §1: trunk 3.0 kg + 6 legs × (4 × 0.19 + 0.04) kg.
   EXPECT_NEAR(world.mass_kg(), 3.0 + 6 * (4 * 0.19 + 0.04), 1e-9);
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file spec_limits.hpp
-/// The joint limits of SPEC §1, written here independently of the library's JointLimits
+/// The joint limits of model.md §1, written here independently of the library's JointLimits
 /// defaults, for tests that check that nothing ever commands a joint outside them.
 #include <numbers>
 #include <utility>
@@ -27,7 +27,7 @@ inline std::pair<double, double> spec_limit(int j) {
   return {0.0, 0.0};
 }
 
-/// True when every target is finite and inside its SPEC limit.
+/// True when every target is finite and inside its model limit.
 inline bool within_spec_limits(const MotorCommand& command) {
   constexpr double kSlack = 1e-12;
   for (int j = 0; j < kJointCount; ++j) {

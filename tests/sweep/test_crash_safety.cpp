@@ -1,4 +1,4 @@
-// Crash safety of the real CLI (issue 8): `train`, `run` and `sweep` are killed with SIGKILL at
+// Crash safety of the real CLI: `train`, `run` and `sweep` are killed with SIGKILL at
 // random moments (a seeded std::mt19937, so every run of the test asks the same), and what they
 // leave behind is checked the way a later command reads it:
 // - train: the --out file is absent or a complete weights file that `run --weights` accepts,

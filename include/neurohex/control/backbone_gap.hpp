@@ -1,6 +1,6 @@
 #pragma once
 /// @file backbone_gap.hpp
-/// Backbone control for gap crossing (SPEC §5.1, caterpillar gait).
+/// Backbone control for gap crossing (model.md §5.1, caterpillar gait).
 ///
 /// Each leg's stance drive of the previous stance, A_prev (error_integrator.hpp), capped at
 /// A_cap, says how much ground that leg missed. While the mean capped A_prev of the two front

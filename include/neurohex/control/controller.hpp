@@ -9,7 +9,7 @@
 ///                  reflexes + backbone  ◄──  error integrators (A, A_prev, E)
 ///
 /// The controller reads only its sensors, never the step count or the terrain. What it does
-/// for a gait comes from that gait's behaviour in ControllerParams (SPEC §5: caterpillar → gap
+/// for a gait comes from that gait's behaviour in ControllerParams (model.md §5: caterpillar → gap
 /// backbone control, wave → climbing backbone control, tetrapod → reflexes only). The offsets a
 /// step computes act from the next step (one control step of latency, 37 ms).
 #include <array>
@@ -50,7 +50,7 @@ struct GaitBehaviour {
   }
 };
 
-/// Behaviour per gait preset (SPEC §2.2, §5). The gap mode switches searching off as the [ref]
+/// Behaviour per gait preset (model.md §2.2, §5). The gap mode switches searching off as the [ref]
 /// did (a leg searching down into a 30 cm gap only loses more ground), but keeps elevation on
 /// [retuned from the [ref]'s off: front feet that swing into the far platform's face lift over
 /// it instead of pushing against it; 15 cm gap seeds 1–30 crossed 29/30 against 2 failures in
@@ -72,7 +72,7 @@ struct GaitBehaviours {
   }
 };
 
-/// What is switched off (SPEC §7 ablations). All on = the full system.
+/// What is switched off (model.md §7 ablations). All on = the full system.
 struct Ablation {
   bool adaptation = true;  ///< off = the pure CPG: every reflex and the backbone control off
   bool reflexes = true;    ///< searching, elevation and the gap reach shifts of the legs
@@ -86,7 +86,7 @@ struct Ablation {
   }
 };
 
-/// The CPG of the robot: SPEC §2 with the two changes SPEC §2.7 measured, shared by the full
+/// The CPG of the robot: model.md §2 with the two changes model.md §2.7 measured, shared by the full
 /// system and every ablation [retuned, docs/control.md]:
 /// - the higher stance (CTr stance 20° instead of 45°, FTi −105…−95°): belly 3.7 → 5.8 cm;
 /// - the TC lines delayed by 3 steps, so a leg lifts before it swings forward (clean swing).
@@ -122,7 +122,7 @@ struct ControllerParams {
   }
 };
 
-/// Gaits with a trained forward-model output, in output order (SPEC §3.1: M = 3).
+/// Gaits with a trained forward-model output, in output order (model.md §3.1: M = 3).
 inline constexpr std::array<cpg::Gait, 3> kTrainedGaits = {cpg::Gait::Wave, cpg::Gait::Tetrapod,
                                                            cpg::Gait::Caterpillar};
 /// Output index of a gait, or nothing when the gait has no trained output.

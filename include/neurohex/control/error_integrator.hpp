@@ -1,6 +1,6 @@
 #pragma once
 /// @file error_integrator.hpp
-/// The per-leg accumulators of SPEC §4 that turn the filtered forward-model error ē into
+/// The per-leg accumulators of model.md §4 that turn the filtered forward-model error ē into
 /// reflex drives:
 /// - **Stance** (the leg's CTr signal is falling): while |ē| > θ_s the leg has lost ground;
 ///   I += |ē|, D = ē(t) − ē(t−1), A = min(A_max, Kp·|ē| + Ki·I + Kd·D); else A = 0.
@@ -27,7 +27,7 @@ enum class ElevationRule {
 };
 std::span<const std::pair<ElevationRule, std::string_view>> enum_names(ElevationRule);
 
-/// Constants of SPEC §4 (defaults are the [ref] values).
+/// Constants of model.md §4 (defaults are the [ref] values).
 struct ErrorIntegratorParams {
   double search_threshold = 0.45;     ///< θ_s on |ē| in stance [ref]
   double drive_max = 500.0;           ///< A_max, cap of the stance drive A [ref]

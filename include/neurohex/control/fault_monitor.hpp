@@ -1,6 +1,6 @@
 #pragma once
 /// @file fault_monitor.hpp
-/// Sensor and servo fault detection of the controller (issue 8). Every step the monitor looks at
+/// Sensor and servo fault detection of the controller. Every step the monitor looks at
 /// the raw SensorFrame and the command of the previous step, raises latched per-leg and
 /// per-range-sensor fault flags, and hands the controller a cleaned frame:
 ///

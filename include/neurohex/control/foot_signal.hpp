@@ -1,6 +1,6 @@
 #pragma once
 /// @file foot_signal.hpp
-/// Foot-contact preprocessing and the forward-model error of SPEC §3.5:
+/// Foot-contact preprocessing and the forward-model error of model.md §3.5:
 ///     s(t) = 1 − 2·f(t)                (+1 = no contact, −1 = loaded)
 ///     d(t) = (1 − α_d)·s(t) + α_d·d(t−1)   (target of the forward model, α_d = 0.8)
 ///     e(t) = d(t) − ŷ(t)               (+ in stance: lost ground; − in swing: hit something)
@@ -10,10 +10,10 @@
 
 namespace neurohex::control {
 
-/// Filter constants of SPEC §3.5.
+/// Filter constants of model.md §3.5.
 struct FootSignalParams {
-  double target_retention = 0.8;  ///< α_d: weight of d(t−1) in the target low-pass [SPEC §3.5]
-  double error_retention = 0.95;  ///< α_e: weight of ē(t−1) in the error low-pass [SPEC §3.5]
+  double target_retention = 0.8;  ///< α_d: weight of d(t−1) in the target low-pass [model.md §3.5]
+  double error_retention = 0.95;  ///< α_e: weight of ē(t−1) in the error low-pass [model.md §3.5]
 
   /// Throws InputError unless both retentions lie in [0, 1).
   void validate(std::string_view where) const;

@@ -1,12 +1,12 @@
 #pragma once
 /// @file forward_model.hpp
-/// One leg's adaptive forward model (SPEC §3): a reservoir (reservoir/esn.hpp) driven by the
+/// One leg's adaptive forward model (model.md §3): a reservoir (reservoir/esn.hpp) driven by the
 /// leg's efference copy (its clamped CTr premotor signal) predicts the preprocessed foot signal
 /// d(t) of foot_signal.hpp; the mismatch e = d − ŷ, low-passed to ē, is what the reflexes use.
 ///
 /// One output per trained gait (wave, tetrapod, caterpillar); the active gait selects the
 /// output (gated readout) or the outputs are summed (the paper's protocol), by the reservoir's
-/// ReadoutMode. For the ablation of SPEC §7(d) the reservoir can be replaced by a *template*
+/// ReadoutMode. For the ablation of model.md §7(d) the reservoir can be replaced by a *template*
 /// predictor: the CPG's own stance flag, delayed by a fixed lag and low-passed like d.
 #include <array>
 #include <cstdint>
@@ -24,15 +24,15 @@ namespace neurohex::control {
 
 /// Which predictor produces ŷ.
 enum class Predictor {
-  Reservoir,  ///< "reservoir": the learned echo state network (SPEC §3)
-  Template,   ///< "template": the stance flag with a fixed lag (ablation, SPEC §7 d)
+  Reservoir,  ///< "reservoir": the learned echo state network (model.md §3)
+  Template,   ///< "template": the stance flag with a fixed lag (ablation, model.md §7 d)
 };
 std::span<const std::pair<Predictor, std::string_view>> enum_names(Predictor);
 
 /// Longest lag the template predictor's fixed-size buffer holds.
 inline constexpr int kMaxTemplateLag = 15;
 
-/// The trivial predictor of SPEC §7(d).
+/// The trivial predictor of model.md §7(d).
 struct TemplateParams {
   /// Steps from the CPG's stance flag to the felt contact [choose: best lag on flat ground,
   /// docs/control.md; lift-off lags the CTr rise by ≈ 2 steps in the recordings].
@@ -46,7 +46,7 @@ struct TemplateParams {
   }
 };
 
-/// The reservoir of the robot's forward models: SPEC §3.1 except the leak λ = 0.3 (Eq. 1) instead
+/// The reservoir of the robot's forward models: model.md §3.1 except the leak λ = 0.3 (Eq. 1) instead
 /// of 0.9 [retuned, docs/control.md]: on the simulated robot a foot unloads up to ~10 steps before
 /// its CTr signal rises, during a stance of constant input, and only a slower reservoir remembers
 /// the time since the last swing. Held-out NRMSE on the robot's L2 leg (tetrapod): 0.47 → 0.13;
@@ -54,8 +54,8 @@ struct TemplateParams {
 reservoir::EsnParams robot_esn_params();
 
 struct ForwardModelParams {
-  reservoir::EsnParams esn = robot_esn_params();  ///< the network (SPEC §3.1–3.4)
-  FootSignalParams foot;                          ///< target and error filters (SPEC §3.5)
+  reservoir::EsnParams esn = robot_esn_params();  ///< the network (model.md §3.1–3.4)
+  FootSignalParams foot;                          ///< target and error filters (model.md §3.5)
   Predictor predictor = Predictor::Reservoir;
   TemplateParams template_predictor;
 

@@ -41,8 +41,8 @@ std::string_view behaviour_name(Behaviour b);
 /// Thresholds and hold times [choose: measured on the course presets, docs/course.md].
 struct GaitSelectorParams {
   cpg::Gait cruise_gait = cpg::Gait::Tetrapod;  ///< flat and uneven ground
-  cpg::Gait gap_gait = cpg::Gait::Caterpillar;  ///< SPEC §5.1: gaps
-  cpg::Gait climb_gait = cpg::Gait::Wave;       ///< SPEC §5.2: obstacles and stairs
+  cpg::Gait gap_gait = cpg::Gait::Caterpillar;  ///< model.md §5.1: gaps
+  cpg::Gait climb_gait = cpg::Gait::Wave;       ///< model.md §5.2: obstacles and stairs
   double range_enter = 0.3;      ///< range signal that means "a riser ahead" (0.28 m away)
   double range_exit = 0.05;      ///< below this nothing is seen
   double pitch_enter_deg = 8.0;  ///< nose-up body pitch that means climbing

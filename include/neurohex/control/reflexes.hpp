@@ -1,6 +1,6 @@
 #pragma once
 /// @file reflexes.hpp
-/// Searching and elevation reflexes of SPEC §4, per leg, from the drives of
+/// Searching and elevation reflexes of model.md §4, per leg, from the drives of
 /// error_integrator.hpp:
 /// - **Searching** (stance, lost ground): depress the leg and extend the tibia by
 ///   off_CTr = (A_prev/100)·A·(115/230)° and off_FTi = (A_prev/100)·A·(110/230)°
@@ -16,7 +16,7 @@
 
 namespace neurohex::control {
 
-/// Constants of SPEC §4 (defaults are the [ref] values).
+/// Constants of model.md §4 (defaults are the [ref] values).
 struct ReflexParams {
   double drive_scale = 100.0;           ///< A_prev/100 [ref]
   double ctr_gain_deg = 115.0;          ///< numerator of the CTr offset [ref]

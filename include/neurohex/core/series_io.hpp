@@ -1,7 +1,7 @@
 #pragma once
 /// @file series_io.hpp
 /// Reading and writing time series stored as one number per line (the format of the AMOS-II
-/// recordings in shared/data): LF or CRLF line endings, with or without a final newline.
+/// recordings in $NEUROHEX_DATA_DIR): LF or CRLF line endings, with or without a final newline.
 #include <filesystem>
 #include <string_view>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
 /// @file cpg.hpp
-/// The CPG layer in one call: neural locomotion control of SPEC §2 ([ref] Manoonpong et al.),
+/// The CPG layer in one call: neural locomotion control of model.md §2 ([ref] Manoonpong et al.),
 /// from the modulatory input MI to 19 joint targets. Depends only on robot.hpp and core/.
 ///
 /// Pipeline of one control step (cpg_step), each stage in its own header:
@@ -11,7 +11,7 @@
 ///                                                  │
 ///                       premotor neurons (R3) ◄────┘
 ///                                │
-///                  delay lines per leg (SPEC §2.6) ──► stance clamp ──► stance flag,
+///                  delay lines per leg (model.md §2.6) ──► stance clamp ──► stance flag,
 ///                                │                                      efference copy
 ///                  joint mapping (walking ranges, stance posture, reflex offsets, limits)
 ///                                │
@@ -23,7 +23,7 @@
 ///
 /// Example:
 /// @code
-///   neurohex::cpg::Cpg cpg;                      // SPEC defaults, wave gait
+///   neurohex::cpg::Cpg cpg;                      // model defaults (docs/model.md), wave gait
 ///   neurohex::cpg::CpgInput in;
 ///   in.mi = neurohex::cpg::gait_mi(neurohex::cpg::Gait::Tripod);
 ///   for (int t = 0; t < 1000; ++t) {
@@ -49,7 +49,7 @@
 
 namespace neurohex::cpg {
 
-/// All parameters of the layer; every default is the SPEC/[ref] value.
+/// All parameters of the layer; every default is the model.md/[ref] value.
 struct CpgParams {
   So2Params oscillator;
   PcpgParams pcpg;
@@ -83,8 +83,8 @@ struct CpgParams {
 /// What the layer reads each control step.
 struct CpgInput {
   double mi = 0.04;  ///< requested MI in [kMinMi, kMaxMi] (a gait: gait_mi(Gait::…))
-  double i2 = 1.0;   ///< PSN input I2 (SPEC §2.4: 1 = walk forward)
-  /// Base VRN inputs I3 (left), I4 (right); −1 = straight (SPEC §2.5). The heading keeper adds
+  double i2 = 1.0;   ///< PSN input I2 (model.md §2.4: 1 = walk forward)
+  /// Base VRN inputs I3 (left), I4 (right); −1 = straight (model.md §2.5). The heading keeper adds
   /// its correction to these.
   Steering steering{};
   double yaw_rad = 0.0;  ///< measured body yaw (SensorFrame::yaw_rad), for the heading keeper

@@ -1,6 +1,6 @@
 #pragma once
 /// @file gait.hpp
-/// Gait presets (SPEC §2.2): a gait is only a value of MI; the pattern emerges from the fixed
+/// Gait presets (model.md §2.2): a gait is only a value of MI; the pattern emerges from the fixed
 /// delay lines read against the period MI sets. Any MI in [kMinMi, kMaxMi] is allowed.
 ///
 ///     wave 0.04 · tetrapod 0.06 · caterpillar 0.09 · tripod 0.18
@@ -14,13 +14,13 @@ namespace neurohex::cpg {
 
 enum class Gait { Wave, Tetrapod, Caterpillar, Tripod };
 
-inline constexpr double kMinMi = 0.0;  ///< smallest MI accepted (issue 3)
-inline constexpr double kMaxMi = 0.5;  ///< largest MI accepted (issue 3)
+inline constexpr double kMinMi = 0.0;  ///< smallest MI accepted
+inline constexpr double kMaxMi = 0.5;  ///< largest MI accepted
 
 /// Names for config files and the CLI ("wave", "tetrapod", "caterpillar", "tripod").
 std::span<const std::pair<Gait, std::string_view>> enum_names(Gait);
 std::string_view gait_name(Gait gait);
-/// MI of a preset (SPEC §2.2).
+/// MI of a preset (model.md §2.2).
 double gait_mi(Gait gait);
 /// Parses a gait name; throws InputError listing the valid names.
 Gait parse_gait(std::string_view name);

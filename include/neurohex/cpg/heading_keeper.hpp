@@ -1,6 +1,6 @@
 #pragma once
 /// @file heading_keeper.hpp
-/// Heading keeper (SPEC §2.5): steers through the VRN inputs from the measured yaw, so that the
+/// Heading keeper (model.md §2.5): steers through the VRN inputs from the measured yaw, so that the
 /// 48-step lag of the left side does not make the robot drift (up to 17° in 30 s without it).
 ///
 ///     e  = wrap(target − yaw)                      (radians, + = the robot must turn left)
@@ -19,11 +19,11 @@
 
 namespace neurohex::cpg {
 
-/// One keeper law: P (SPEC §2.5) or, with an integral gain, PI.
+/// One keeper law: P (model.md §2.5) or, with an integral gain, PI.
 struct HeadingKeeperParams {
-  bool enabled = true;  ///< on by default (issue 3)
-  double gain = 4.5;    ///< per radian of yaw error (SPEC §2.5: 4.5)
-  /// Integral gain per radian·step of accumulated yaw error; 0 = the SPEC's P keeper.
+  bool enabled = true;  ///< on by default
+  double gain = 4.5;    ///< per radian of yaw error (model.md §2.5: 4.5)
+  /// Integral gain per radian·step of accumulated yaw error; 0 = the model's P keeper.
   double integral_gain = 0.0;
 
   void validate(std::string_view where) const;
@@ -31,8 +31,8 @@ struct HeadingKeeperParams {
 
 /// The gains of one gait.
 struct HeadingGains {
-  double gain = 4.5;           ///< SPEC §2.5
-  double integral_gain = 0.0;  ///< 0 = the SPEC's P keeper
+  double gain = 4.5;           ///< model.md §2.5
+  double integral_gain = 0.0;  ///< 0 = the model's P keeper
 
   void validate(std::string_view where) const;
 
@@ -44,14 +44,14 @@ struct HeadingGains {
 };
 
 /// The keeper of the CPG layer (the `heading` section of a config): on/off and the gains per
-/// gait. Only tetrapod departs from the SPEC [retuned, docs/results.md "Forward models"]:
+/// gait. Only tetrapod departs from docs/model.md [retuned, docs/results.md "Forward models"]:
 /// under the P keeper it holds ≈ 10° off course with a two-stride ±4° yaw limit cycle that
 /// modulates the right legs' stance load (its forward models: 0.31–0.39 NRMSE); a PI keeper
 /// with a low P gain removes both (0.12). Caterpillar keeps the P keeper: it has two straight-
 /// walking steering states, the P keeper's strong first correction reaches the same one from
 /// every start, and the gap crossing is tuned on it.
 struct HeadingSchedule {
-  bool enabled = true;  ///< on by default (issue 3)
+  bool enabled = true;  ///< on by default
   HeadingGains wave{};
   HeadingGains tetrapod{1.0, 0.005};
   HeadingGains caterpillar{};

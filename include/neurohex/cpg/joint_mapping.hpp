@@ -1,6 +1,6 @@
 #pragma once
 /// @file joint_mapping.hpp
-/// From network signals to joint targets (SPEC §2.7, [ref]): each signal is clipped to its
+/// From network signals to joint targets (model.md §2.7, [ref]): each signal is clipped to its
 /// network range, then mapped linearly onto the joint's walking range; network minimum → the
 /// *first* value of the range, network maximum → the *second*. Walking ranges (degrees):
 ///
@@ -11,7 +11,7 @@
 ///
 /// The stance posture (shared by the full system and every ablation) and the per-leg offsets of
 /// the reflexes (searching, elevation, gap crossing; control layer) shift these ranges. Every
-/// final target is clipped to the robot's joint limits (SPEC §1). Joint sign conventions are
+/// final target is clipped to the robot's joint limits (model.md §1). Joint sign conventions are
 /// those of robot.hpp; left and right legs use the same numbers (mirrored axes).
 /// BJ: network units [−1, 1] ↦ ±45°; normal walking holds −0.05 (≈ −2°).
 #include <array>
@@ -37,7 +37,7 @@ struct LegRanges {
   }
 };
 
-/// The walking ranges of SPEC §2.7 ([ref]).
+/// The walking ranges of model.md §2.7 ([ref]).
 struct WalkingRanges {
   LegRanges front{{0.0, 50.0}, {45.0, 75.0}, {-130.0, -120.0}};
   LegRanges middle{{-30.0, 20.0}, {45.0, 75.0}, {-130.0, -120.0}};
@@ -56,13 +56,13 @@ struct WalkingRanges {
 
 /// Stance posture: offsets (degrees) added to the CTr and FTi walking ranges of every leg,
 /// {at network min, at network max}. Default 0 = the [ref] posture (belly ≈ 3.7 cm high).
-/// SPEC §2.7 measured a higher stance (CTr stance 20° instead of 45°, FTi −105…−95°) that lifts
+/// model.md §2.7 measured a higher stance (CTr stance 20° instead of 45°, FTi −105…−95°) that lifts
 /// the belly to ≈ 5.8 cm: StancePosture::high().
 struct StancePosture {
   std::array<double, 2> ctr_offset_deg{0.0, 0.0};
   std::array<double, 2> fti_offset_deg{0.0, 0.0};
 
-  /// The higher stance of SPEC §2.7: CTr {−25, 0}, FTi {+25, +25}.
+  /// The higher stance of model.md §2.7: CTr {−25, 0}, FTi {+25, +25}.
   static StancePosture high();
 
   template <class V>
@@ -72,7 +72,7 @@ struct StancePosture {
   }
 };
 
-/// Joint limits of the robot, degrees {min, max} (SPEC §1). Targets are clipped to them.
+/// Joint limits of the robot, degrees {min, max} (model.md §1). Targets are clipped to them.
 struct JointLimits {
   std::array<double, 2> tc_deg{-70.0, 70.0};         ///< front and hind TC
   std::array<double, 2> tc_middle_deg{-60.0, 60.0};  ///< middle TC
@@ -90,17 +90,17 @@ struct JointLimits {
   }
 };
 
-/// Everything the mapping needs; defaults = SPEC §1, §2.7.
+/// Everything the mapping needs; defaults = model.md §1, §2.7.
 struct JointMapParams {
   WalkingRanges ranges;
   StancePosture posture;
   JointLimits limits;
-  std::array<double, 2> tc_network{-0.91, 0.91};  ///< SPEC §2.7
-  std::array<double, 2> ctr_network{-1.0, 0.96};  ///< SPEC §2.7
-  std::array<double, 2> fti_network{-1.0, 1.0};   ///< SPEC §2.7
-  double bj_normal = -0.05;    ///< BJ command in normal walking, network units (SPEC §2.7)
-  double bj_range_deg = 45.0;  ///< BJ network ±1 ↦ ±45° (SPEC §2.7)
-  double elevation_fti = 0.8;  ///< FTi signal while a leg elevates, network units (SPEC §4)
+  std::array<double, 2> tc_network{-0.91, 0.91};  ///< model.md §2.7
+  std::array<double, 2> ctr_network{-1.0, 0.96};  ///< model.md §2.7
+  std::array<double, 2> fti_network{-1.0, 1.0};   ///< model.md §2.7
+  double bj_normal = -0.05;    ///< BJ command in normal walking, network units (model.md §2.7)
+  double bj_range_deg = 45.0;  ///< BJ network ±1 ↦ ±45° (model.md §2.7)
+  double elevation_fti = 0.8;  ///< FTi signal while a leg elevates, network units (model.md §4)
 
   void validate(std::string_view where) const;
 
@@ -121,7 +121,7 @@ struct JointMapParams {
 /// What the reflexes of the control layer add to one leg each step. Shifts are in degrees, in
 /// the joint conventions of robot.hpp, per joint (index = LegJoint: TC, CTr, FTi):
 /// `min_shift_deg` moves the angle that the network minimum maps to, `max_shift_deg` the angle
-/// of the network maximum. Examples (SPEC §4, §5.1):
+/// of the network maximum. Examples (model.md §4, §5.1):
 /// - searching (stance): shift(CTr, −off_CTr) depresses, shift(FTi, +off_FTi) extends;
 /// - gap crossing: max_shift_deg[TC] += …, max_shift_deg[FTi] += … (front legs forward, extended).
 struct LegOffsets {

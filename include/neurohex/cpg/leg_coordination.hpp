@@ -1,6 +1,6 @@
 #pragma once
 /// @file leg_coordination.hpp
-/// Delay-line leg coordination and the stance clamp (SPEC §2.2, §2.6, [ref]). The premotor
+/// Delay-line leg coordination and the stance clamp (model.md §2.2, §2.6, [ref]). The premotor
 /// signals of R3 are pushed into five delay lines; each leg reads its TC, CTr and FTi signals at
 /// its own delays. The gait emerges from these fixed delays read against the period set by MI.
 ///
@@ -20,7 +20,7 @@
 /// **Stance clamp / stance flag**: a leg is in *swing* while its delayed CTr signal is rising
 /// (it rose by more than `swing_rise_threshold` since the previous step), otherwise in *stance*
 /// (falling or flat). In stance the CTr signal is forced to `stance_ctr` (−1, leg down). The
-/// clamped CTr signal is the leg's **efference copy** (input of its forward model, SPEC §3).
+/// clamped CTr signal is the leg's **efference copy** (input of its forward model, model.md §3).
 #include <array>
 #include <string_view>
 
@@ -32,19 +32,19 @@ namespace neurohex::cpg {
 
 /// Delays per leg (order R1 R2 R3 L1 L2 L3) and joint, and the FTi scalings.
 struct LegCoordinationParams {
-  std::array<int, kLegCount> tc_delay{32, 16, 0, 80, 64, 48};   ///< SPEC §2.6 table
-  std::array<int, kLegCount> ctr_delay{34, 17, 0, 82, 65, 48};  ///< SPEC §2.6 table
-  std::array<int, kLegCount> fti_delay{32, 15, 0, 80, 63, 48};  ///< SPEC §2.6 table
-  /// Scale of the FTi signal per leg position (front, middle, hind): SPEC §2.6 ×(−1.5),
+  std::array<int, kLegCount> tc_delay{32, 16, 0, 80, 64, 48};   ///< model.md §2.6 table
+  std::array<int, kLegCount> ctr_delay{34, 17, 0, 82, 65, 48};  ///< model.md §2.6 table
+  std::array<int, kLegCount> fti_delay{32, 15, 0, 80, 63, 48};  ///< model.md §2.6 table
+  /// Scale of the FTi signal per leg position (front, middle, hind): model.md §2.6 ×(−1.5),
   /// ×(−1.2), ×1.5. Front and hind read FTi_fh, middle FTi_mid.
   std::array<double, 3> fti_scale{-1.5, -1.2, 1.5};
-  /// Extra delay added to every TC line (steps). SPEC §2.7: 2–3 steps give a clean swing (the
+  /// Extra delay added to every TC line (steps). model.md §2.7: 2–3 steps give a clean swing (the
   /// leg lifts before it swings forward). Default 0 = [ref] timing.
   int tc_extra_delay = 0;
   /// A rise of the delayed CTr signal larger than this (network units per step) is swing.
-  /// 0 = any rise [ref: falling test of SPEC §2.6].
+  /// 0 = any rise [ref: falling test of model.md §2.6].
   double swing_rise_threshold = 0.0;
-  double stance_ctr = -1.0;  ///< CTr signal forced in stance (SPEC §2.6: −1, leg down)
+  double stance_ctr = -1.0;  ///< CTr signal forced in stance (model.md §2.6: −1, leg down)
 
   void validate(std::string_view where) const;
 

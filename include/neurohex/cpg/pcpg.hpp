@@ -1,6 +1,6 @@
 #pragma once
 /// @file pcpg.hpp
-/// CPG post-processing (PCPG, SPEC §2.3, [ref]): turns one oscillator output into an asymmetric
+/// CPG post-processing (PCPG, model.md §2.3, [ref]): turns one oscillator output into an asymmetric
 /// sawtooth with a short rise (≈ 16 % of the period: the swing) and a long fall (the stance).
 ///
 /// A step neuron s = +1 while o ≥ threshold, else −1. The layer counts the steps spent in the
@@ -13,7 +13,7 @@
 namespace neurohex::cpg {
 
 struct PcpgParams {
-  double threshold = 0.85;  ///< step-neuron threshold on o (SPEC §2.3: 0.85)
+  double threshold = 0.85;  ///< step-neuron threshold on o (model.md §2.3: 0.85)
   /// Phase lengths assumed before the first phase has been measured (steps) [choose]: 1 makes
   /// the first ramp saturate at once instead of dividing by zero.
   int initial_phase_steps = 1;

@@ -1,6 +1,6 @@
 #pragma once
 /// @file premotor.hpp
-/// Premotor neurons (SPEC §2.6, [ref]): computed once per step for the right hind leg R3; every
+/// Premotor neurons (model.md §2.6, [ref]): computed once per step for the right hind leg R3; every
 /// other leg reads delayed copies of them (leg_coordination.hpp).
 ///
 ///     TC_right = tanh(g_tc·v_right)          TC_left = tanh(g_tc·v_left)
@@ -12,11 +12,11 @@
 namespace neurohex::cpg {
 
 struct PremotorParams {
-  double gain_tc = -2.5;      ///< g_tc on the VRN output (SPEC §2.6: −2.5)
-  double gain_ctr = 5.0;      ///< g_ctr on n11 (SPEC §2.6: 5)
-  double gain_fti_fh = -5.0;  ///< g_fti_fh on n11 (SPEC §2.6: −5)
-  double gain_fti_mid = 5.0;  ///< g_fti_mid on n10 (SPEC §2.6: 5)
-  double bias = -0.5;         ///< b of CTr and FTi neurons (SPEC §2.6: −0.5)
+  double gain_tc = -2.5;      ///< g_tc on the VRN output (model.md §2.6: −2.5)
+  double gain_ctr = 5.0;      ///< g_ctr on n11 (model.md §2.6: 5)
+  double gain_fti_fh = -5.0;  ///< g_fti_fh on n11 (model.md §2.6: −5)
+  double gain_fti_mid = 5.0;  ///< g_fti_mid on n10 (model.md §2.6: 5)
+  double bias = -0.5;         ///< b of CTr and FTi neurons (model.md §2.6: −0.5)
 
   void validate(std::string_view where) const;
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file psn.hpp
-/// Phase switching network (PSN, 12 neurons, SPEC §2.4, [ref]). Input I2 = 1 walks forward,
+/// Phase switching network (PSN, 12 neurons, model.md §2.4, [ref]). Input I2 = 1 walks forward,
 /// I2 = 0 switches the phase of the two PCPG signals (backward walking).
 ///
 ///     n0 = tanh(b_in − I2)                   n1 = tanh(I2)
@@ -19,13 +19,13 @@ namespace neurohex::cpg {
 inline constexpr int kPsnNeurons = 12;
 
 struct PsnParams {
-  double input_bias = 1.0;  ///< b_in of n0 (SPEC §2.4: tanh(1 − I2))
-  double w_p = 0.5;         ///< PCPG → n2..n5 (SPEC §2.4: 0.5)
-  double w_inh = 5.0;       ///< inhibition n0/n1 → n2..n5 (SPEC §2.4: 5)
-  double w_hid = 0.5;       ///< n2..n5 → n6..n9 (SPEC §2.4: 0.5)
-  double b_hid = 0.5;       ///< bias of n6..n9 (SPEC §2.4: 0.5)
-  double w_out = 3.0;       ///< n6..n9 → n10, n11 (SPEC §2.4: 3)
-  double b_out = -1.35;     ///< bias of n10, n11 (SPEC §2.4: −1.35)
+  double input_bias = 1.0;  ///< b_in of n0 (model.md §2.4: tanh(1 − I2))
+  double w_p = 0.5;         ///< PCPG → n2..n5 (model.md §2.4: 0.5)
+  double w_inh = 5.0;       ///< inhibition n0/n1 → n2..n5 (model.md §2.4: 5)
+  double w_hid = 0.5;       ///< n2..n5 → n6..n9 (model.md §2.4: 0.5)
+  double b_hid = 0.5;       ///< bias of n6..n9 (model.md §2.4: 0.5)
+  double w_out = 3.0;       ///< n6..n9 → n10, n11 (model.md §2.4: 3)
+  double b_out = -1.35;     ///< bias of n10, n11 (model.md §2.4: −1.35)
 
   void validate(std::string_view where) const;
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file so2_oscillator.hpp
 /// The rhythm generator of the CPG layer: a two-neuron SO(2) oscillator whose frequency is set
-/// by the modulatory input MI (SPEC §2.1, [ref] Pasemann et al. 2003, Manoonpong et al. 2013).
+/// by the modulatory input MI (model.md §2.1, [ref] Pasemann et al. 2003, Manoonpong et al. 2013).
 ///
 ///     a1(t+1) = w_self·o1(t) + (w_cross + MI)·o2(t)
 ///     a2(t+1) = w_self·o2(t) − (w_cross + MI)·o1(t)
@@ -13,11 +13,11 @@
 
 namespace neurohex::cpg {
 
-/// Fixed weights of the oscillator (SPEC §2.1).
+/// Fixed weights of the oscillator (model.md §2.1).
 struct So2Params {
-  double w_self = 1.4;                             ///< self-excitation (SPEC §2.1: 1.4)
-  double w_cross = 0.18;                           ///< cross weight before MI (SPEC §2.1: 0.18)
-  std::array<double, 2> initial_output{0.1, 0.1};  ///< o(0) (SPEC §2.1: (0.1, 0.1))
+  double w_self = 1.4;                             ///< self-excitation (model.md §2.1: 1.4)
+  double w_cross = 0.18;                           ///< cross weight before MI (model.md §2.1: 0.18)
+  std::array<double, 2> initial_output{0.1, 0.1};  ///< o(0) (model.md §2.1: (0.1, 0.1))
 
   /// Throws InputError naming `where` and the key when a value is not finite or w_self ≤ 0.
   void validate(std::string_view where) const;

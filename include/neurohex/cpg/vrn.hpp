@@ -1,6 +1,6 @@
 #pragma once
 /// @file vrn.hpp
-/// Velocity regulating network (VRN, SPEC §2.5, [ref]): a 4-hidden-neuron network that
+/// Velocity regulating network (VRN, model.md §2.5, [ref]): a 4-hidden-neuron network that
 /// approximates the product of its inputs x = tanh(g_x·n11) and y = tanh(g_y·I), so the input I
 /// scales (and for I > 0 inverts) the TC amplitude of one body side. One VRN per side: the left
 /// one reads I3, the right one I4; I = −1 walks straight forward.
@@ -13,11 +13,11 @@
 namespace neurohex::cpg {
 
 struct VrnParams {
-  double w = 1.7246;     ///< W (SPEC §2.5: 1.7246)
-  double b = -2.48285;   ///< B (SPEC §2.5: −2.48285)
-  double gain_x = 1.75;  ///< g_x on n11 (SPEC §2.5: 1.75)
-  double gain_y = 5.0;   ///< g_y on the steering input (SPEC §2.5: 5)
-  double gain_v = 0.5;   ///< g_v on the output sum (SPEC §2.5: 0.5)
+  double w = 1.7246;     ///< W (model.md §2.5: 1.7246)
+  double b = -2.48285;   ///< B (model.md §2.5: −2.48285)
+  double gain_x = 1.75;  ///< g_x on n11 (model.md §2.5: 1.75)
+  double gain_y = 5.0;   ///< g_y on the steering input (model.md §2.5: 5)
+  double gain_v = 0.5;   ///< g_v on the output sum (model.md §2.5: 0.5)
 
   void validate(std::string_view where) const;
 

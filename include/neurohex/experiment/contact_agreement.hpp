@@ -1,6 +1,6 @@
 #pragma once
 /// @file contact_agreement.hpp
-/// How well the measured foot contact follows the commanded stance/swing flag (issue 4).
+/// How well the measured foot contact follows the commanded stance/swing flag.
 ///
 /// A (step, leg) pair agrees when "the foot signal f ≥ threshold" equals "the CPG says stance".
 /// Lift-off and touchdown lag the command, so the flag at step t is compared with the foot

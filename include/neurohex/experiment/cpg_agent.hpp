@@ -1,6 +1,6 @@
 #pragma once
 /// @file cpg_agent.hpp
-/// The pure CPG of SPEC §2 as an Agent: a gait (MI preset), the heading keeper fed with the
+/// The pure CPG of model.md §2 as an Agent: a gait (MI preset), the heading keeper fed with the
 /// measured yaw, no reflexes, backbone at its normal posture.
 #include <string_view>
 
@@ -12,7 +12,7 @@ namespace neurohex::experiment {
 /// Parameters of the pure-CPG agent.
 struct CpgAgentParams {
   cpg::Gait gait = cpg::Gait::Tripod;
-  cpg::CpgParams cpg;  ///< the whole CPG layer (SPEC §2 defaults)
+  cpg::CpgParams cpg;  ///< the whole CPG layer (model.md §2 defaults)
 
   void validate(std::string_view where) const;
   template <class V>

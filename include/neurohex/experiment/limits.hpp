@@ -1,6 +1,6 @@
 #pragma once
 /// @file limits.hpp
-/// The limits of issue 5: the widest gap / highest obstacle the robot gets past on every one of
+/// The limits: the widest gap / highest obstacle the robot gets past on every one of
 /// K seeds, for the full system and for one ablation.
 ///
 /// @code
@@ -11,7 +11,7 @@
 /// @endcode
 ///
 /// Search (search_limit): the range [lo, hi] is a grid of `resolution` steps (0.5 cm). A size
-/// "passes" when every seed succeeds (SPEC §6). Bisection finds an edge (a passing size whose
+/// "passes" when every seed succeeds (model.md §6). Bisection finds an edge (a passing size whose
 /// next-larger size fails); success need not be monotonic, so a confirmation pass then tests
 /// the neighbours: the size one below the edge (must pass, else the edge was an isolated
 /// success and the search continues below) and the size two above (must fail, else the failure
@@ -34,7 +34,7 @@ namespace neurohex::experiment {
 struct LimitSearchParams {
   double lo = 0.0;            ///< easiest size searched (m)
   double hi = 0.35;           ///< hardest size searched (m)
-  double resolution = 0.005;  ///< issue 5: bisection to 0.5 cm
+  double resolution = 0.005;  ///< bisection to 0.5 cm
   int max_rounds = 6;         ///< [choose] bisection + confirmation rounds before giving up
 
   /// Throws InputError naming `where` and the key.
@@ -72,13 +72,13 @@ std::string_view ablation_kind_name(AblationKind kind);
 void apply_ablation(AblationKind kind, RunConfig& config);
 
 /// Reference lengths of the paper's ratios.
-inline constexpr double kBodyLengthM = 0.34;  ///< issue 5: gap as % of body length (44 %)
-inline constexpr double kLegLengthM = 0.175;  ///< issue 5: obstacle as % of leg length (86 %)
+inline constexpr double kBodyLengthM = 0.34;  ///< gap as % of body length (44 %)
+inline constexpr double kLegLengthM = 0.175;  ///< obstacle as % of leg length (86 %)
 
 /// One limits experiment.
 struct LimitsConfig {
   RunConfig base;  ///< scenario gap or obstacle, weights, world, agent
-  int seeds = 3;   ///< seeds 1…K, all must succeed (issue 5)
+  int seeds = 3;   ///< seeds 1…K, all must succeed
   AblationKind ablation = AblationKind::PureCpg;
   LimitSearchParams search;  ///< defaults_for() sets the scenario's range
   int threads = 2;           ///< seeds run in parallel (one World each)

@@ -1,6 +1,6 @@
 #pragma once
 /// @file metrics.hpp
-/// Walking metrics of one run (issue 4), accumulated step by step from the simulation state.
+/// Walking metrics of one run, accumulated step by step from the simulation state.
 ///   distance_m          forward progress of the rear segment's CoM along world x
 ///   lateral_drift_m     its sideways (world y) change
 ///   heading_change_deg  wrap(yaw_end − yaw_start), signed

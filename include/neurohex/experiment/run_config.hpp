@@ -32,12 +32,12 @@ namespace neurohex::experiment {
 /// `gait: auto`: the behaviour selector chooses the gait while walking (course_agents.hpp).
 inline constexpr std::string_view kAutoGait = "auto";
 
-/// The gait SPEC §6 uses for a scenario: flat tripod, gap caterpillar, obstacle and stairs
+/// The gait model.md §6 uses for a scenario: flat tripod, gap caterpillar, obstacle and stairs
 /// wave, uneven tetrapod.
 cpg::Gait default_gait(sim::TerrainKind scenario);
 
 /// The agent-side params (`agent:`) are the adaptive controller's (control/controller.hpp);
-/// `agent.ablation.adaptation: false` runs the pure CPG (SPEC §7 a).
+/// `agent.ablation.adaptation: false` runs the pure CPG (model.md §7 a).
 using AgentConfig = control::ControllerParams;
 
 /// One run.

@@ -48,7 +48,7 @@ struct RunOptions {
   bool progress = false;             ///< progress bar on stderr (when it is a terminal)
   bool record_series = true;         ///< build the CSV text and the typed series
   StepObserver* observer = nullptr;  ///< optional
-  int agreement_max_lag = 3;         ///< issue 4: best fixed lag ≤ 3 steps
+  int agreement_max_lag = 3;         ///< best fixed lag ≤ 3 steps
   long agreement_skip_steps = 0;     ///< warm-up steps left out of the agreement
   bool stop_on_success = false;      ///< end the run when the success criterion is met
   bool stop_on_flip = false;         ///< end the run when the robot flips (it cannot succeed)

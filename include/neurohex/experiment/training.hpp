@@ -1,6 +1,6 @@
 #pragma once
 /// @file training.hpp
-/// The training protocol of SPEC §3.4: the robot walks flat ground with wave, tetrapod and
+/// The training protocol of model.md §3.4: the robot walks flat ground with wave, tetrapod and
 /// caterpillar in turn (steps_per_gait each), its six forward models learning online from the
 /// pure CPG's efference copies and the felt foot contacts; then it walks each gait again with
 /// learning off and every leg's NRMSE of prediction against the foot signal is measured.
@@ -32,8 +32,8 @@ std::span<const std::pair<TrainProtocol, std::string_view>> enum_names(TrainProt
 
 struct TrainConfig {
   TrainProtocol protocol = TrainProtocol::Gated;
-  long steps_per_gait = 2500;  ///< SPEC §3.4
-  long eval_steps = 500;       ///< issue 5
+  long steps_per_gait = 2500;  ///< model.md §3.4
+  long eval_steps = 500;
   /// After a gait change, walk this long without learning or scoring: the foot-load pattern
   /// settles only ~300–500 steps after a change (measured; the heading keeper re-steers).
   long transition_steps = 500;

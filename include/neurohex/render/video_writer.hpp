@@ -23,7 +23,7 @@ namespace neurohex::render {
 
 /// Encoder options.
 struct VideoParams {
-  double fps = 27.0;  ///< Frames per second = the 27 Hz control rate (SPEC §1), in (0, 240].
+  double fps = 27.0;  ///< Frames per second = the 27 Hz control rate (model.md §1), in (0, 240].
   int crf = 23;       ///< x264 constant rate factor (quality; lower = better), in [0, 51].
   std::string preset = "veryfast";  ///< x264 preset: speed against file size.
   std::string ffmpeg = "ffmpeg";    ///< Program name (searched on PATH) or path.

@@ -1,7 +1,7 @@
 #pragma once
 /// @file esn.hpp
 /// An echo state network forward model: input filter → Reservoir (Eq. 1) with intrinsic
-/// plasticity → RlsReadout with M outputs (one per gait). This is the whole of SPEC §3 in one
+/// plasticity → RlsReadout with M outputs (one per gait). This is the whole of model.md §3 in one
 /// object; the per-leg forward model holds one Esn with 1 input and 3 outputs.
 ///
 /// One control step, online:
@@ -14,7 +14,7 @@
 ///   fm.train(g, d);                    // RLS toward d (no-op when learning is off)
 ///   // later: fm.set_learning(false) freezes IP and RLS.
 /// @endcode
-/// Readout modes (SPEC §3.4): ReadoutMode::Gated trains and reads only output g;
+/// Readout modes (model.md §3.4): ReadoutMode::Gated trains and reads only output g;
 /// ReadoutMode::PaperSum trains output g toward d and the others toward 0 and predicts their sum.
 /// step(), predict() and train() allocate nothing.
 #include <Eigen/Core>

@@ -1,6 +1,6 @@
 #pragma once
 /// @file evaluate.hpp
-/// The forward-model evaluation protocol of issue 2 on a user's own series: train a fresh
+/// The forward-model evaluation protocol on a user's own series: train a fresh
 /// network online, one step at a time, on the first part of (input, target); freeze it; run it
 /// on the rest and score the held-out part.
 ///

@@ -2,7 +2,7 @@
 /// @file intrinsic_plasticity.hpp
 /// Intrinsic plasticity (IP): each neuron adapts the gain a and bias b of y = tanh(a·z + b) by
 /// stochastic gradient descent on the Kullback–Leibler divergence between its output
-/// distribution and a target distribution (SPEC §3.2). For every rule
+/// distribution and a target distribution (model.md §3.2). For every rule
 ///
 ///     Δb = −η · ∂L/∂b,      Δa = η/a + Δb·z,
 ///

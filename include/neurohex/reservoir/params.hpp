@@ -1,6 +1,6 @@
 #pragma once
 /// @file params.hpp
-/// Every hyperparameter of the echo state network forward model (SPEC §3), as plain data.
+/// Every hyperparameter of the echo state network forward model (model.md §3), as plain data.
 ///
 /// Defaults are the paper's values (Manoonpong et al., IJCNN 2014, Table I) unless marked
 /// [choose] (measured here, see docs/reservoir.md) or [fix] (a defect of the reference code that
@@ -43,7 +43,7 @@ enum class InputFilter {
 };
 std::span<const std::pair<InputFilter, std::string_view>> enum_names(InputFilter);
 
-/// The reservoir: size, sparse random weights, leaky tanh neurons (SPEC §3.1, Eq. 1).
+/// The reservoir: size, sparse random weights, leaky tanh neurons (model.md §3.1, Eq. 1).
 struct ReservoirParams {
   int size = 30;                  ///< N, number of neurons (Table I)
   double spectral_radius = 0.95;  ///< true spectral radius of W after scaling (Table I) [fix]
@@ -91,7 +91,7 @@ enum class IpSchedule {
 };
 std::span<const std::pair<IpSchedule, std::string_view>> enum_names(IpSchedule);
 
-/// Intrinsic plasticity of every neuron's gain a and bias b in tanh(a·z + b) (SPEC §3.2).
+/// Intrinsic plasticity of every neuron's gain a and bias b in tanh(a·z + b) (model.md §3.2).
 struct IpParams {
   IpRule rule =
       IpRule::Off;    ///< [choose] off: every IP setting measured made the real-data NRMSE worse
@@ -126,7 +126,7 @@ struct IpParams {
 
 /// How RLS forgets old data.
 enum class ForgettingMode {
-  /// "exponential": ρ ← (ρ − k·xᵀ·ρ)/λ, all directions forget at once (SPEC §3.3); directions
+  /// "exponential": ρ ← (ρ − k·xᵀ·ρ)/λ, all directions forget at once (model.md §3.3); directions
   /// the input does not excite grow by 1/λ per step, held by the max_trace_ratio guard.
   Exponential,
   /// "directional": information is forgotten only along the direction x excites
@@ -136,7 +136,7 @@ enum class ForgettingMode {
 };
 std::span<const std::pair<ForgettingMode, std::string_view>> enum_names(ForgettingMode);
 
-/// Recursive least squares with forgetting for the linear readout (SPEC §3.3).
+/// Recursive least squares with forgetting for the linear readout (model.md §3.3).
 struct RlsParams {
   double forgetting = 0.99;                                      ///< λ_RLS (Table I)
   ForgettingMode forgetting_mode = ForgettingMode::Exponential;  ///< [choose] docs/reservoir.md
@@ -161,7 +161,7 @@ struct RlsParams {
   }
 };
 
-/// How several outputs (one per gait) are trained and read (SPEC §3.4).
+/// How several outputs (one per gait) are trained and read (model.md §3.4).
 enum class ReadoutMode {
   /// "gated": only the active gait's output is trained and used; the others stay frozen.
   Gated,
@@ -173,7 +173,7 @@ std::span<const std::pair<ReadoutMode, std::string_view>> enum_names(ReadoutMode
 
 /// Readout options.
 struct ReadoutParams {
-  ReadoutMode mode = ReadoutMode::Gated;  ///< SPEC §3.4 "do better"
+  ReadoutMode mode = ReadoutMode::Gated;  ///< model.md §3.4 "do better"
 
   void validate(std::string_view) const {}
 

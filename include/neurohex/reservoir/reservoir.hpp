@@ -1,7 +1,7 @@
 #pragma once
 /// @file reservoir.hpp
 /// The reservoir of an echo state network: N leaky tanh neurons with sparse random recurrent
-/// weights, updated once per step by Eq. 1 of the paper (SPEC §3.1):
+/// weights, updated once per step by Eq. 1 of the paper (model.md §3.1):
 ///
 ///     z(t+1) = W_in·u(t+1) + W·x(t) + b_o              (net input)
 ///     y(t+1) = tanh(a ⊙ z(t+1) + b)                     (activation; a, b adapted by IP)

@@ -1,7 +1,7 @@
 #pragma once
 /// @file rls_readout.hpp
 /// A linear readout y = W_out·x with M outputs, trained online by recursive least squares with
-/// a forgetting factor (SPEC §3.3). Two ways to hold the inverse correlation matrix ρ:
+/// a forgetting factor (model.md §3.3). Two ways to hold the inverse correlation matrix ρ:
 /// - shared (the paper protocol: every output is trained every step, so one ρ serves all);
 /// - one per output (the gait-gated readout: only the active output is trained, and its own ρ
 ///   with it; a frozen output keeps its ρ, so it resumes exactly where it stopped, whatever the

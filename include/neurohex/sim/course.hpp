@@ -56,7 +56,7 @@ inline constexpr int kMaxCourseSections = 40;      ///< [choose] longest course 
 inline constexpr double kMaxCourseLengthM = 30.0;  ///< [choose] sum of the section lengths
 inline constexpr double kCourseRunOutM = 1.5;      ///< flat ground after the last section
 inline constexpr double kCourseLeadInM = 3.0;      ///< flat ground before x = 0 (start area)
-inline constexpr double kCourseFloorDepthM = 0.3;  ///< gap floor below the ground (SPEC §6)
+inline constexpr double kCourseFloorDepthM = 0.3;  ///< gap floor below the ground (model.md §6)
 /// Width of every section [choose: wider than the scenarios' 1 m: a start heading of up to 5°
 /// (start.hpp) carries the robot 0.6 m sideways over 7 m of course; at 1 m it walked off the
 /// side of `mixed` (seed 1, 0.53 m drift at x = 3.2 m)].

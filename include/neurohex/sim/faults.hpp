@@ -1,6 +1,6 @@
 #pragma once
 /// @file faults.hpp
-/// Fault injection in the simulated robot (issue 8): broken sensors and a servo that stops
+/// Fault injection in the simulated robot: broken sensors and a servo that stops
 /// following, to test that the controller notices them and never emits NaN or an out-of-range
 /// command. Config key `world.faults`; every fault is off by default.
 ///

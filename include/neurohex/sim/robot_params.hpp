@@ -1,12 +1,12 @@
 #pragma once
 /// @file robot_params.hpp
-/// The simulated AMOS-II (SPEC §1, v2 proportions): every physical number of the MuJoCo model.
+/// The simulated AMOS-II (model.md §1, v2 proportions): every physical number of the MuJoCo model.
 ///
 /// Two groups of fields:
-///  - **physical** (fixed by SPEC §1 for every experiment: dimensions, masses, joint ranges,
-///    torque and speed limits, friction). validate() refuses values above SPEC's limits
+///  - **physical** (fixed by model.md §1 for every experiment: dimensions, masses, joint ranges,
+///    torque and speed limits, friction). validate() refuses values above the model's limits
 ///    (torques, speed, friction), so no experiment can make a terrain easier by a stronger robot.
-///  - **servo and integration** (ours to tune, SPEC §1: "measured to walk here"): servo gains,
+///  - **servo and integration** (ours to tune, model.md §1: "measured to walk here"): servo gains,
 ///    joint damping, armature, physics substeps per control step.
 ///
 /// Geometry (body frame of the trunk: x forward, y left, z up, origin at the trunk centre):
@@ -35,23 +35,23 @@ struct RangeDeg {
   }
 };
 
-/// All the numbers of the robot model. Defaults = SPEC §1 [ref] unless marked "tuned".
+/// All the numbers of the robot model. Defaults = model.md §1 [ref] unless marked "tuned".
 struct RobotParams {
-  // ---- trunk (SPEC §1) ----
+  // ---- trunk (model.md §1) ----
   double trunk_length_m = 0.43;    ///< whole trunk box length (x)
   double trunk_width_m = 0.07;     ///< trunk box width (y)
   double trunk_height_m = 0.065;   ///< trunk box height (z)
   double front_length_m = 0.12;    ///< front segment length; the rear segment is the rest
   double front_mass_kg = 0.84;     ///< front segment mass
   double rear_mass_kg = 2.16;      ///< rear segment mass
-  double bj_normal_deg = -2.0;     ///< BJ posture in normal walking (SPEC §1)
-  RangeDeg bj_range{-45.0, 45.0};  ///< BJ range (SPEC §1)
+  double bj_normal_deg = -2.0;     ///< BJ posture in normal walking (model.md §1)
+  RangeDeg bj_range{-45.0, 45.0};  ///< BJ range (model.md §1)
   // ---- leg mounts (x from the trunk centre; y = ± mount_y) ----
   double mount_x_front_m = 0.175;
   double mount_x_middle_m = 0.025;
   double mount_x_hind_m = -0.165;
   double mount_y_m = 0.035;
-  // ---- leg segments (SPEC §1) ----
+  // ---- leg segments (model.md §1) ----
   double shoulder_length_m = 0.045;  ///< fixed, from the mount to the TC axis
   double coxa_length_m = 0.035;      ///< TC axis → CTr axis
   double femur_length_m = 0.060;     ///< CTr axis → FTi axis
@@ -60,19 +60,19 @@ struct RobotParams {
   double foot_mass_kg = 0.04;
   double segment_radius_m = 0.008;  ///< capsule radius of the leg segments [choose]
   double foot_radius_m = 0.01;      ///< foot sphere radius [choose]
-  // ---- joint ranges (SPEC §1) ----
+  // ---- joint ranges (model.md §1) ----
   RangeDeg tc_range{-70.0, 70.0};         ///< front and hind legs
   RangeDeg tc_range_middle{-60.0, 60.0};  ///< middle legs
   RangeDeg ctr_range{-75.0, 75.0};
   RangeDeg fti_range{-130.0, -20.0};
-  // ---- actuators (SPEC §1: upper limits) ----
+  // ---- actuators (model.md §1: upper limits) ----
   double leg_torque_limit_nm = 26.8;
   double bj_torque_limit_nm = 80.3;
   double max_joint_speed_rad_s = 10.5;  ///< enforced by rate-limiting each servo target
-  // ---- contact (SPEC §1: μ ≤ 1.0) ----
+  // ---- contact (model.md §1: μ ≤ 1.0) ----
   double foot_friction = 1.0;
-  // ---- servos and integration (tuned; SPEC §1 "measured to walk here") ----
-  /// Position gain of the leg servos. SPEC §1 measured 40; retuned to 25 (docs/sim.md: the
+  // ---- servos and integration (tuned; model.md §1 "measured to walk here") ----
+  /// Position gain of the leg servos. model.md §1 measured 40; retuned to 25 (docs/sim.md: the
   /// foot signal then follows the stance flag on 87–90 % instead of 81–87 % of steps).
   double leg_kp_nm_per_rad = 25.0;
   double bj_kp_nm_per_rad = 100.0;  ///< position gain of the BJ servo
@@ -84,7 +84,7 @@ struct RobotParams {
   double timestep_s() const;
   /// Total mass of the robot (trunk + 6 legs of 4 segments and a foot).
   double total_mass_kg() const;
-  /// Throws InputError naming the key and range for a bad or SPEC-exceeding value.
+  /// Throws InputError naming the key and range for a bad or out-of-limit value.
   void validate(std::string_view where) const;
 
   template <class V>
@@ -125,7 +125,7 @@ struct RobotParams {
   }
 };
 
-/// SPEC §1 upper limits that validate() enforces.
+/// model.md §1 upper limits that validate() enforces.
 inline constexpr double kSpecLegTorqueLimitNm = 26.8;
 inline constexpr double kSpecBjTorqueLimitNm = 80.3;
 inline constexpr double kSpecMaxJointSpeedRadS = 10.5;

@@ -1,14 +1,14 @@
 #pragma once
 /// @file sensors.hpp
-/// The sensor model (SPEC §1, §6): what MuJoCo measures and how it becomes a SensorFrame.
+/// The sensor model (model.md §1, §6): what MuJoCo measures and how it becomes a SensorFrame.
 ///
 /// - Foot contact: a `touch` sensor on a site around each foot sums the normal contact force F;
-///   the signal is f = min(1, F / F_ref) with F_ref = m·g/6 (SPEC §1 [fix]).
+///   the signal is f = min(1, F / F_ref) with F_ref = m·g/6 (model.md §1 [fix]).
 /// - Range: two `rangefinder` sensors on the front face of the front segment, pointing forward
 ///   `range_yaw_deg` outward and `range_pitch_deg` down. MuJoCo returns the distance d along
 ///   the ray, or −1 when nothing is hit; the signal is max(0, (range − d)/range), 0 when nothing
 ///   is seen within `range_m`.
-/// - Noise (SPEC §6): Gaussian σ = `noise_sigma` added to every foot and range signal, from
+/// - Noise (model.md §6): Gaussian σ = `noise_sigma` added to every foot and range signal, from
 ///   the world's own seeded generator (MuJoCo's built-in noise is not seeded), then clipped to
 ///   [0, 1] so the signals keep their documented range.
 /// - Pitch choice [choose]: with the sensors at the trunk's centre height h ≈ 0.07 m, flat ground
@@ -20,9 +20,9 @@ namespace neurohex::sim {
 
 /// Sensor model parameters.
 struct SensorParams {
-  double noise_sigma = 0.02;      ///< SPEC §6: 2 % Gaussian noise on foot and range signals
-  double range_m = 0.40;          ///< SPEC §1: rangefinder range
-  double range_yaw_deg = 14.0;    ///< SPEC §1: ~14° outward
+  double noise_sigma = 0.02;      ///< model.md §6: 2 % Gaussian noise on foot and range signals
+  double range_m = 0.40;          ///< model.md §1: rangefinder range
+  double range_yaw_deg = 14.0;    ///< model.md §1: ~14° outward
   double range_pitch_deg = 6.0;   ///< [choose] downward pitch, see the file comment
   double range_y_m = 0.025;       ///< lateral offset of each sensor on the front face
   double touch_site_scale = 1.5;  ///< touch site radius / foot radius (contains the contact point)

@@ -1,6 +1,6 @@
 #pragma once
 /// @file start.hpp
-/// Start randomisation (SPEC §6): every run's seed draws where and how the robot starts.
+/// Start randomisation (model.md §6): every run's seed draws where and how the robot starts.
 ///
 /// The robot is placed behind the feature (which starts at world x = 0): the front face of its
 /// trunk at x = −distance, its trunk centre at y = lateral, rotated by `heading` about world z.
@@ -10,7 +10,7 @@
 
 namespace neurohex::sim {
 
-/// Ranges of the start draw (defaults = SPEC §6).
+/// Ranges of the start draw (defaults = model.md §6).
 struct StartParams {
   double distance_min_m = 0.3;
   double distance_max_m = 0.6;

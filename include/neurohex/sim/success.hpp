@@ -1,6 +1,6 @@
 #pragma once
 /// @file success.hpp
-/// The success criteria of SPEC §6, in one place, judged from the simulation state alone (the
+/// The success criteria of model.md §6, in one place, judged from the simulation state alone (the
 /// rear segment's centre of mass and up axis), every control step:
 ///
 ///  - flipped  = the rear segment's up axis has a world-z component below 0.5 at any time;
@@ -16,7 +16,7 @@
 
 namespace neurohex::sim {
 
-/// SPEC §6: flipped when the up axis' world-z component falls below this.
+/// model.md §6: flipped when the up axis' world-z component falls below this.
 inline constexpr double kFlippedUpZ = 0.5;
 
 /// True when the pose meets the scenario's "reached" condition (ignores time and flipping).

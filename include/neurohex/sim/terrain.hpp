@@ -1,6 +1,6 @@
 #pragma once
 /// @file terrain.hpp
-/// The five scenarios' terrains (SPEC §6): parameters, the geometry they produce, and the MJCF.
+/// The five scenarios' terrains (model.md §6): parameters, the geometry they produce, and the MJCF.
 ///
 /// World frame: x forward (the walking direction), z up. Every feature starts at world x = 0
 /// (the robot starts behind it, see start.hpp), spans `feature_width_m` across the path
@@ -24,7 +24,7 @@
 
 namespace neurohex::sim {
 
-/// The scenarios of SPEC §6.
+/// The scenarios of model.md §6.
 enum class TerrainKind { Flat, Gap, Obstacle, Stairs, Uneven, Course };
 
 /// Names used by configs and the CLI: "flat", "gap", "obstacle", "stairs", "uneven", "course"
@@ -35,28 +35,28 @@ std::string_view terrain_name(TerrainKind kind);
 /// The kind with that name; throws InputError listing the valid names otherwise.
 TerrainKind parse_terrain(std::string_view name);
 
-/// Every size of every terrain (defaults = SPEC §6).
+/// Every size of every terrain (defaults = model.md §6).
 struct TerrainParams {
   TerrainKind kind = TerrainKind::Flat;
-  double feature_width_m = 1.0;  ///< SPEC §6: every feature spans 1.0 m across the path
+  double feature_width_m = 1.0;  ///< model.md §6: every feature spans 1.0 m across the path
   double ground_friction = 1.0;  ///< MuJoCo uses the larger of the two geoms' μ
   // gap
-  double gap_width_m = 0.15;       ///< SPEC §6; allowed [0, 1]
+  double gap_width_m = 0.15;       ///< model.md §6; allowed [0, 1]
   double gap_floor_depth_m = 0.3;  ///< floor 0.3 m below the platform tops
   double platform_length_m = 3.0;  ///< length of each platform [choose]
   // obstacle
-  double obstacle_height_m = 0.15;  ///< SPEC §6; allowed (0, 0.5]
-  double obstacle_depth_m = 0.3;    ///< SPEC §6
+  double obstacle_height_m = 0.15;  ///< model.md §6; allowed (0, 0.5]
+  double obstacle_depth_m = 0.3;    ///< model.md §6
   // stairs
-  int stairs_steps = 4;           ///< SPEC §6; allowed 1…20
-  double stairs_rise_m = 0.06;    ///< SPEC §6
-  double stairs_tread_m = 0.25;   ///< SPEC §6
-  double stairs_landing_m = 1.0;  ///< SPEC §6
+  int stairs_steps = 4;           ///< model.md §6; allowed 1…20
+  double stairs_rise_m = 0.06;    ///< model.md §6
+  double stairs_tread_m = 0.25;   ///< model.md §6
+  double stairs_landing_m = 1.0;  ///< model.md §6
   // uneven
-  double uneven_relief_m = 0.03;  ///< SPEC §6: heights within ±relief
-  double uneven_length_m = 2.0;   ///< SPEC §6: a 2 m patch
-  double uneven_cell_m = 0.05;    ///< SPEC §6: cell size
-  /// SPEC §6: smoothed over ≈ 0.1 m. A box filter of radius r = round(w / (2·cell)) cells, so
+  double uneven_relief_m = 0.03;  ///< model.md §6: heights within ±relief
+  double uneven_length_m = 2.0;   ///< model.md §6: a 2 m patch
+  double uneven_cell_m = 0.05;    ///< model.md §6: cell size
+  /// model.md §6: smoothed over ≈ 0.1 m. A box filter of radius r = round(w / (2·cell)) cells, so
   /// with 5 cm cells 0 ≤ w < 0.05 is no smoothing and 0.05 ≤ w < 0.15 all give r = 1 (3 cells).
   double uneven_smoothing_m = 0.1;
   double uneven_fade_m = 0.1;  ///< heights fade to 0 within this distance of the border
@@ -111,8 +111,8 @@ struct TerrainLayout {
   /// 0 for flat.
   double feature_end_x_m = 0.0;
   double top_z_m = 0.0;           ///< obstacle top, landing height, max patch height; 0 else
-  double success_margin_m = 0.0;  ///< the rear CoM must pass feature_end + this (SPEC §6)
-  double time_limit_s = 30.0;     ///< SPEC §6 time limit of the scenario
+  double success_margin_m = 0.0;  ///< the rear CoM must pass feature_end + this (model.md §6)
+  double time_limit_s = 30.0;     ///< model.md §6 time limit of the scenario
 };
 
 /// The layout of a terrain (pure function of the params).
@@ -127,7 +127,7 @@ struct HeightField {
   double at(int row, int col) const { return height_m[static_cast<std::size_t>(row * cols + col)]; }
 };
 
-/// The seeded, smoothed, border-faded height field of the `uneven` patch (SPEC §6).
+/// The seeded, smoothed, border-faded height field of the `uneven` patch (model.md §6).
 /// Same seed → identical field; every height lies within ±uneven_relief_m and the maximum
 /// |height| equals it.
 HeightField make_uneven_field(const TerrainParams& params, std::uint64_t seed);

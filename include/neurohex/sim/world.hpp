@@ -3,7 +3,7 @@
 /// The simulated half of the loop: a MuJoCo world with the AMOS-II robot on a terrain.
 ///
 /// @code
-///   sim::WorldParams p;                       // SPEC defaults: flat ground
+///   sim::WorldParams p;                       // model defaults (docs/model.md): flat ground
 ///   p.terrain.kind = sim::TerrainKind::Gap;
 ///   sim::World world(p);                      // validates, builds the MJCF, compiles
 ///   SensorFrame s = world.reset(seed);        // draws the start, settles, first frame
@@ -15,7 +15,7 @@
 /// → build the SensorFrame (joint angles, foot contacts, range signals, orientation, noise).
 ///
 /// **Servo model.** Each joint is a MuJoCo `position` actuator (gain kp, torque limited to the
-/// SPEC limit by `forcerange`). The SPEC speed limit (10.5 rad/s) is enforced on the servo's
+/// model limit by `forcerange`). The model speed limit (10.5 rad/s) is enforced on the servo's
 /// target: at each substep the target moves toward the commanded angle by at most
 /// max_joint_speed·dt, so a servo never chases a target faster than a real one could move.
 ///
@@ -55,11 +55,11 @@ class SimulationError : public NumericalError {
 };
 
 /// The posture the robot starts in and stands in while settling (degrees).
-/// Defaults: the middle of SPEC §2.7's walking ranges with the leg in stance.
+/// Defaults: the middle of model.md §2.7's walking ranges with the leg in stance.
 struct StandParams {
-  std::array<double, 3> tc_deg{25.0, -5.0, -35.0};  ///< front, middle, hind (SPEC §2.7 mids)
-  double ctr_deg = 45.0;                            ///< SPEC §2.7 stance
-  double fti_deg = -125.0;                          ///< SPEC §2.7 middle of −130…−120
+  std::array<double, 3> tc_deg{25.0, -5.0, -35.0};  ///< front, middle, hind (model.md §2.7 mids)
+  double ctr_deg = 45.0;                            ///< model.md §2.7 stance
+  double fti_deg = -125.0;                          ///< model.md §2.7 middle of −130…−120
   double drop_clearance_m = 0.002;                  ///< feet this far above ground at placement
 
   void validate(std::string_view where) const;
@@ -115,7 +115,7 @@ struct WorldParams {
   }
 };
 
-/// Pose of the rear segment (the body the SPEC's metrics use).
+/// Pose of the rear segment (the body the model's metrics use).
 struct BodyPose {
   std::array<double, 3> com_m{};  ///< centre of mass of the rear segment (world)
   double roll_rad = 0.0;          ///< about the body x axis
