@@ -101,7 +101,8 @@ PyController::PyController(const control::ControllerParams& params, cpg::Gait ga
 
 void bind_controller(py::module_& m) {
   py::class_<PyController, std::shared_ptr<PyController>>(
-      m, "Controller", R"(The adaptive controller (model.md §5): CPG + six reservoir forward models +
+      m, "Controller",
+      R"(The adaptive controller (model.md §5): CPG + six reservoir forward models +
 reflexes + backbone control, one step per 1/27 s.
 
 Controller(gait="tetrapod", seed=1, weights=None, params=None, adaptation=None, learning=None)

@@ -241,7 +241,8 @@ py::array_t<double> fit_series(Esn& esn, const py::handle& u_obj, const py::hand
   return to_array(predictions.data(), predictions.size());
 }
 
-const char* kReservoirDoc = R"(An echo state network forward model (C++ reservoir::Esn, model.md §3).
+const char* kReservoirDoc =
+    R"(An echo state network forward model (C++ reservoir::Esn, model.md §3).
 
 Reservoir(inputs=1, outputs=1, seed=1, **params)
 

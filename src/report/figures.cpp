@@ -106,10 +106,11 @@ std::vector<Figure> figures_of(const Results& r) {
   for (const auto& run : r.fig7) {
     if (run.error) continue;
     const auto name = sim::terrain_name(run.scenario);
-    f.push_back({fmt::format("fig7_{}", name), "fig7", fig7_csv(run),
-                 fmt::format("Fig. 7: the {} run (adaptive, its default gait) at four moments up to "
-                             "success or the time limit.",
-                             name)});
+    f.push_back(
+        {fmt::format("fig7_{}", name), "fig7", fig7_csv(run),
+         fmt::format("Fig. 7: the {} run (adaptive, its default gait) at four moments up to "
+                     "success or the time limit.",
+                     name)});
   }
   if (!r.limits.empty())
     f.push_back({"limits", "limits", limit_rows_csv(r.limits),

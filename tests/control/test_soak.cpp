@@ -1,8 +1,8 @@
 // Numerical soak: 10⁶ control steps of the full controller with learning on, fed
-// recorded foot signals ($NEUROHEX_DATA_DIR), synthetic ones, long constant stretches and non-finite
-// bursts, with a gait change every 10⁵ steps. Every command stays finite and inside docs/model.md
-// joint limits, every prediction stays bounded, and each RLS ρ stays symmetric positive
-// definite.
+// recorded foot signals ($NEUROHEX_DATA_DIR), synthetic ones, long constant stretches and
+// non-finite bursts, with a gait change every 10⁵ steps. Every command stays finite and inside
+// docs/model.md joint limits, every prediction stays bounded, and each RLS ρ stays symmetric
+// positive definite.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -24,7 +24,7 @@ namespace neurohex::control {
 namespace {
 
 constexpr long kSteps = 1'000'000;
-constexpr long kSegment = 50'000;   // one kind of input per segment
+constexpr long kSegment = 50'000;  // one kind of input per segment
 constexpr long kGaitSteps = 100'000;
 constexpr long kCheckEvery = 10'000;  // ρ check (an eigen-decomposition per leg)
 /// |ŷ| bound: the target lives in [−1, 1]; a readout that drifts to 10× that has diverged.

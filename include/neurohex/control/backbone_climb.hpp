@@ -12,8 +12,8 @@
 ///     N3 = Θ( I3 − 10·N0 − 10·N1 + 0.8)  BJ tilted up, nothing ahead: lower it
 ///     N4 = 0.95·N4 − 0.05·N1 + 0.05·N2 − 0.05·N3
 ///     BJ = BJ_rest + N0 + N4  (+ = up, [−1, 1] units; BJ_rest = the normal posture ≈ −2°)
-/// the model's N2 reads I2 (≤ 0), so its input never exceeds 0.8 < 0.9 and it can never fire; here it
-/// reads −I2 so that a downward-tilted BJ returns to normal (docs/control.md).
+/// the model's N2 reads I2 (≤ 0), so its input never exceeds 0.8 < 0.9 and it can never fire; here
+/// it reads −I2 so that a downward-tilted BJ returns to normal (docs/control.md).
 ///
 /// Range preprocessing [ref]: low-pass, amplify, low-pass, delay, amplify, clip to [0, 1].
 #include <array>

@@ -86,8 +86,8 @@ struct Ablation {
   }
 };
 
-/// The CPG of the robot: model.md §2 with the two changes model.md §2.7 measured, shared by the full
-/// system and every ablation [retuned, docs/control.md]:
+/// The CPG of the robot: model.md §2 with the two changes model.md §2.7 measured, shared by the
+/// full system and every ablation [retuned, docs/control.md]:
 /// - the higher stance (CTr stance 20° instead of 45°, FTi −105…−95°): belly 3.7 → 5.8 cm;
 /// - the TC lines delayed by 3 steps, so a leg lifts before it swings forward (clean swing).
 cpg::CpgParams robot_cpg_params();

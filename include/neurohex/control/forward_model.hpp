@@ -46,11 +46,11 @@ struct TemplateParams {
   }
 };
 
-/// The reservoir of the robot's forward models: model.md §3.1 except the leak λ = 0.3 (Eq. 1) instead
-/// of 0.9 [retuned, docs/control.md]: on the simulated robot a foot unloads up to ~10 steps before
-/// its CTr signal rises, during a stance of constant input, and only a slower reservoir remembers
-/// the time since the last swing. Held-out NRMSE on the robot's L2 leg (tetrapod): 0.47 → 0.13;
-/// on the real AMOS-II data (4000) the median improves too, 0.102 → 0.091.
+/// The reservoir of the robot's forward models: model.md §3.1 except the leak λ = 0.3 (Eq. 1)
+/// instead of 0.9 [retuned, docs/control.md]: on the simulated robot a foot unloads up to ~10 steps
+/// before its CTr signal rises, during a stance of constant input, and only a slower reservoir
+/// remembers the time since the last swing. Held-out NRMSE on the robot's L2 leg (tetrapod): 0.47 →
+/// 0.13; on the real AMOS-II data (4000) the median improves too, 0.102 → 0.091.
 reservoir::EsnParams robot_esn_params();
 
 struct ForwardModelParams {

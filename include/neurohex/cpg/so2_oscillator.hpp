@@ -15,8 +15,8 @@ namespace neurohex::cpg {
 
 /// Fixed weights of the oscillator (model.md §2.1).
 struct So2Params {
-  double w_self = 1.4;                             ///< self-excitation (model.md §2.1: 1.4)
-  double w_cross = 0.18;                           ///< cross weight before MI (model.md §2.1: 0.18)
+  double w_self = 1.4;    ///< self-excitation (model.md §2.1: 1.4)
+  double w_cross = 0.18;  ///< cross weight before MI (model.md §2.1: 0.18)
   std::array<double, 2> initial_output{0.1, 0.1};  ///< o(0) (model.md §2.1: (0.1, 0.1))
 
   /// Throws InputError naming `where` and the key when a value is not finite or w_self ≤ 0.
