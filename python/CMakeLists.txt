@@ -35,8 +35,10 @@ pybind11_add_module(neurohex_python MODULE NO_EXTRAS
   src/bind_controller.cpp
   src/env.cpp
   src/bind_env.cpp
+  src/bind_mujoco.cpp
   src/bench.cpp)
 target_include_directories(neurohex_python PRIVATE src)
+target_compile_definitions(neurohex_python PRIVATE NEUROHEX_VERSION="${PROJECT_VERSION}")
 target_link_libraries(neurohex_python PRIVATE
   neurohex_core neurohex_reservoir neurohex_cpg neurohex_sim neurohex_render neurohex_control
   neurohex_experiment)
@@ -46,13 +48,19 @@ set_target_properties(neurohex_python PROPERTIES
   VISIBILITY_INLINES_HIDDEN ON
   LIBRARY_OUTPUT_DIRECTORY "${NEUROHEX_PY_PACKAGE_DIR}")
 
-# The pure-Python part of the package, copied next to the extension at build time.
-set(NEUROHEX_PY_SOURCES neurohex/__init__.py)
+# The pure-Python part of the package, copied next to the extension whenever a file changes.
+set(NEUROHEX_PY_SOURCES neurohex/__init__.py neurohex/spaces.py neurohex/envs.py
+                        neurohex/registration.py)
+set(_neurohex_py_copies)
 foreach(f ${NEUROHEX_PY_SOURCES})
-  add_custom_command(TARGET neurohex_python POST_BUILD
+  add_custom_command(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/${f}"
     COMMAND ${CMAKE_COMMAND} -E copy_if_different
-            "${CMAKE_CURRENT_SOURCE_DIR}/${f}" "${CMAKE_CURRENT_BINARY_DIR}/${f}")
+            "${CMAKE_CURRENT_SOURCE_DIR}/${f}" "${CMAKE_CURRENT_BINARY_DIR}/${f}"
+    DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${f}")
+  list(APPEND _neurohex_py_copies "${CMAKE_CURRENT_BINARY_DIR}/${f}")
 endforeach()
+add_custom_target(neurohex_python_sources ALL DEPENDS ${_neurohex_py_copies})
+add_dependencies(neurohex_python neurohex_python_sources)
 
 # Install: Debian's python3 reads <prefix>/lib/python3.X/dist-packages for prefix /usr/local
 # and /usr/lib/python3/dist-packages for prefix /usr.

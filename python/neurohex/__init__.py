@@ -6,8 +6,8 @@
     r.learning = False
     test_pred = r.run(U_test)
 
-    env = neurohex.Env(scenario="gap", seed=3, controller="cpg")
-    obs = env.reset()
+    env = neurohex.make("AmosGap-v0", seed=3, controller="cpg")   # Gymnasium's Env API
+    obs, info = env.reset(seed=3)
     obs, reward, terminated, truncated, info = env.step()   # the built-in CPG acts
 
 See docs/python.md for the whole API.
@@ -17,10 +17,9 @@ from ._core import (  # noqa: F401
     CONTROL_STEP_S,
     GAITS,
     JOINT_NAMES,
-    OBSERVATION_NAMES,
+    MUJOCO_VERSION,
     Controller,
     Cpg,
-    Env,
     NumericalError,
     RenderError,
     Reservoir,
@@ -30,10 +29,32 @@ from ._core import (  # noqa: F401
     read_series,
     train_length,
 )
+from ._core import __version__  # noqa: F401
 from ._core import _bench_env_steps, _bench_world_steps  # noqa: F401  (docs/python.md)
+from . import spaces  # noqa: F401
+from .envs import (  # noqa: F401
+    OBSERVATION_GROUPS,
+    OBSERVATION_NAMES,
+    SENSOR_NAMES,
+    Env,
+    EnvSpec,
+    observation_dict,
+    progress_reward,
+)
+from .registration import ENV_IDS, make  # noqa: F401
 
 __all__ = [
+    "__version__",
     "CONTROL_STEP_S",
+    "ENV_IDS",
+    "EnvSpec",
+    "MUJOCO_VERSION",
+    "OBSERVATION_GROUPS",
+    "SENSOR_NAMES",
+    "make",
+    "observation_dict",
+    "progress_reward",
+    "spaces",
     "GAITS",
     "JOINT_NAMES",
     "OBSERVATION_NAMES",

@@ -15,6 +15,8 @@ void bind_cpg(py::module_& m);
 void bind_controller(py::module_& m);
 /// neurohex.Env (bind_env.cpp).
 void bind_env(py::module_& m);
+/// MuJoCo access on neurohex._core.Env (bind_mujoco.cpp); after bind_env.
+void bind_mujoco(py::module_& m);
 /// neurohex._bench_world_steps, neurohex._bench_env_steps (bench.cpp).
 void bind_bench(py::module_& m);
 

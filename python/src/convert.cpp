@@ -180,9 +180,14 @@ SensorFrame to_frame(const py::handle& obj, std::string_view what) {
     const auto d = py::reinterpret_borrow<py::dict>(obj);
     static const std::array<const char*, 7> kKeys = {
         "time_s", "joint_angle_rad", "foot_contact", "range", "roll_rad", "pitch_rad", "yaw_rad"};
+    // The extra entries of an Env observation dict: accepted, not read by a controller.
+    static const std::array<const char*, 5> kEnvKeys = {
+        "joint_velocity_rad_s", "body_linear_velocity_m_s", "body_angular_velocity_rad_s",
+        "body_quaternion", "foot_force_n"};
     for (const auto& kv : d) {
       const auto key = py::str(kv.first).cast<std::string>();
-      if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end()) {
+      if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end() &&
+          std::find(kEnvKeys.begin(), kEnvKeys.end(), key) == kEnvKeys.end()) {
         throw InputError(fmt::format(
             "{}: unknown key \"{}\" (valid: time_s, joint_angle_rad, foot_contact, range, "
             "roll_rad, pitch_rad, yaw_rad)",
@@ -198,7 +203,11 @@ SensorFrame to_frame(const py::handle& obj, std::string_view what) {
     read_field(d, "yaw_rad", f.yaw_rad, what);
     return f;
   }
-  const auto v = to_vector(obj, kObservationSize, what);
+  // An Env observation (kEnvObservationSize) starts with the sensor frame's entries.
+  const bool env_obs = py::isinstance<py::array>(obj) &&
+                       py::reinterpret_borrow<py::array>(obj).ndim() == 1 &&
+                       py::reinterpret_borrow<py::array>(obj).shape(0) == kEnvObservationSize;
+  auto v = to_vector(obj, env_obs ? kEnvObservationSize : kObservationSize, what);
   auto it = v.begin();
   it = std::next(it, kJointCount);
   std::copy(v.begin(), it, f.joint_angle_rad.begin());

@@ -29,6 +29,9 @@ namespace py = pybind11;
 /// Length of an observation vector: 19 joint angles, 6 foot contacts, 2 range signals, roll,
 /// pitch, yaw (SensorFrame order, robot.hpp).
 inline constexpr int kObservationSize = kJointCount + kLegCount + kRangeSensorCount + 3;
+/// Length of neurohex.Env's observation: the sensor frame's entries, then joint velocities (19),
+/// rear-segment linear and angular velocity (3 + 3), orientation quaternion (4), foot forces (6).
+inline constexpr int kEnvObservationSize = kObservationSize + kJointCount + 3 + 3 + 4 + kLegCount;
 
 /// Names of the observation entries ("R1.TC" … "BJ", "contact.R1" …, "range.left",
 /// "range.right", "roll", "pitch", "yaw").
@@ -111,7 +114,9 @@ py::array_t<double> frame_to_array(const SensorFrame& frame);
 void frame_to_values(const SensorFrame& frame, double* out);
 /// A SensorFrame from an observation array (kObservationSize values) or a dict with the
 /// SensorFrame's field names (joint_angle_rad, foot_contact, range, roll_rad, pitch_rad,
-/// yaw_rad, time_s; absent keys are 0). Throws InputError for anything else.
+/// yaw_rad, time_s; absent keys are 0; the extra keys of an Env observation dict are ignored),
+/// or an Env observation array (kEnvObservationSize, the first kObservationSize are read).
+/// Throws InputError for anything else.
 SensorFrame to_frame(const py::handle& obj, std::string_view what);
 
 /// The 19 targets of a command as a numpy array.

@@ -12,6 +12,10 @@
 #include "neurohex/render/renderer.hpp"
 #include "neurohex/sim/world.hpp"
 
+#ifndef NEUROHEX_VERSION
+#error "python/CMakeLists.txt defines NEUROHEX_VERSION (the project version)"
+#endif
+
 namespace neurohex::python {
 namespace {
 
@@ -44,9 +48,12 @@ PYBIND11_MODULE(_core, m) {
   m.attr("JOINT_NAMES") = nhp::joint_names();
   m.attr("OBSERVATION_NAMES") = nhp::observation_names();
   m.attr("CONTROL_STEP_S") = neurohex::kControlStepS;
+  m.attr("__version__") = NEUROHEX_VERSION;
+  m.attr("MUJOCO_VERSION") = mj_versionString();
   nhp::bind_reservoir(m);
   nhp::bind_cpg(m);
   nhp::bind_controller(m);
   nhp::bind_env(m);
+  nhp::bind_mujoco(m);
   nhp::bind_bench(m);
 }

@@ -14,8 +14,10 @@ def obs_dict(obs):
 def test_names():
     assert len(neurohex.JOINT_NAMES) == 19
     assert neurohex.JOINT_NAMES[0] == "R1.TC" and neurohex.JOINT_NAMES[18] == "BJ"
-    assert len(neurohex.OBSERVATION_NAMES) == 30
-    assert neurohex.OBSERVATION_NAMES[:19] == neurohex.JOINT_NAMES
+    assert len(neurohex.SENSOR_NAMES) == 30
+    assert neurohex.SENSOR_NAMES[:19] == neurohex.JOINT_NAMES
+    assert len(neurohex.OBSERVATION_NAMES) == 65
+    assert neurohex.OBSERVATION_NAMES[:30] == neurohex.SENSOR_NAMES
     assert set(neurohex.GAITS) == {"wave", "tetrapod", "caterpillar", "tripod"}
     assert neurohex.gait_mi("tripod") > neurohex.gait_mi("wave")
 
@@ -44,8 +46,8 @@ def test_cpg_errors():
 
 
 def test_controller_array_and_dict_agree(tmp_path):
-    env = neurohex.Env(seed=4)
-    obs = env.reset()
+    env = neurohex.Env(seed=4, out_of_range="clamp")
+    obs, _ = env.reset()
     a = neurohex.Controller(gait="tetrapod", seed=9)
     b = neurohex.Controller(gait="tetrapod", seed=9)
     assert a.learning and a.gait == "tetrapod"

@@ -12,32 +12,33 @@ INFO_KEYS = {"distance_m", "lateral_drift_m", "heading_change_deg", "max_roll_de
 
 def test_reset_is_seeded():
     env = neurohex.Env(scenario="uneven", seed=3)
-    a = env.reset()
-    assert a.shape == (30,) and a.dtype == np.float64
-    b = env.reset()  # seed 4
+    a, _ = env.reset()
+    assert a.shape == (65,) and a.dtype == np.float64
+    b, _ = env.reset()  # seed 4
     assert env.seed == 4
-    c = env.reset(seed=3)
+    c, _ = env.reset(seed=3)
     np.testing.assert_array_equal(a, c)
     assert not np.array_equal(a, b)
     assert env.gait == "tetrapod" and env.scenario == "uneven"
 
 
 def test_python_acts_reward_is_progress():
-    env = neurohex.Env(seed=1)
+    env = neurohex.Env(seed=1, out_of_range="clamp")  # the CPG may command past a joint range
     env.reset()
     cpg = neurohex.Cpg("tripod")
     total = 0.0
     obs = None
     for _ in range(120):
-        q = cpg.step(obs)
+        q = cpg.step(None if obs is None else obs[:30])
         obs, reward, terminated, truncated, info = env.step(q)
         total += reward
         assert not terminated and not truncated
-    assert set(info) == INFO_KEYS
+    assert set(info) == INFO_KEYS | {"progress_m"}
     assert info["steps"] == 120 and info["success"] is None
     assert total == pytest.approx(info["distance_m"], abs=1e-12)
     assert info["distance_m"] > 0.05  # the tripod gait walks forward
-    np.testing.assert_array_equal(env.last_action, q)
+    np.testing.assert_array_equal(env.last_action, np.clip(q, env.action_space.low,
+                                                           env.action_space.high))
 
 
 def test_builtin_controller_and_truncation():
@@ -121,7 +122,8 @@ def test_bad_input():
 
 
 def test_render():
-    env = neurohex.Env(scenario="obstacle", render_width=64, render_height=48)
+    env = neurohex.Env(scenario="obstacle", render_width=64, render_height=48,
+                       render_mode="rgb_array")
     env.reset()
     try:
         img = env.render()
@@ -136,13 +138,13 @@ def test_render():
 def test_observe_mode_equals_python_loop():
     """Env(controller="cpg").step() is the same as Python feeding a pure-CPG Controller."""
     a = neurohex.Env(scenario="obstacle", seed=6, controller="cpg")
-    b = neurohex.Env(scenario="obstacle", seed=6)
+    b = neurohex.Env(scenario="obstacle", seed=6, out_of_range="clamp")
     ctl = neurohex.Controller(gait=b.gait, seed=6, adaptation=False)
-    obs_a, obs_b = a.reset(), b.reset()
+    (obs_a, _), (obs_b, _) = a.reset(), b.reset()
     np.testing.assert_array_equal(obs_a, obs_b)
     for _ in range(60):
         obs_a, ra, *_ = a.step()
         obs_b, rb, *_ = b.step(ctl.step(obs_b))
         np.testing.assert_array_equal(obs_a, obs_b)
         assert ra == rb
-    np.testing.assert_array_equal(a.last_action, b.last_action)
+    np.testing.assert_array_equal(a.last_action, b.last_action)  # the world clamps the same

@@ -7,6 +7,8 @@ add_library(neurohex_sim
   model_loader.cpp
   world.cpp
   faults.cpp
-  success.cpp)
+  success.cpp
+  scene_export.cpp
+  world_state.cpp)
 target_include_directories(neurohex_sim PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(neurohex_sim PUBLIC neurohex_core mujoco::mujoco)

@@ -118,6 +118,8 @@ struct BodyPose {
   double up_z = 1.0;              ///< world-z component of the body's up axis (flipped < 0.5)
 };
 
+struct WorldState;
+
 /// The MuJoCo world: robot + terrain + sensor model + stability watch.
 class World {
  public:
@@ -166,6 +168,9 @@ class World {
   /// True after an instability; failure() says what happened.
   bool failed() const { return !failure_.empty(); }
   const std::string& failure() const { return failure_; }
+  /// Save and restore (world_state.hpp, world_state.cpp).
+  WorldState save_state() const;
+  void restore_state(const WorldState& state);
 
  private:
   void place_robot(std::uint64_t seed);

@@ -1,0 +1,339 @@
+"""neurohex.Env: the simulated AMOS-II with Gymnasium's Env API (docs/python.md, "Env").
+
+The C++ episode loop is `neurohex._core.Env`; this class adds what Gymnasium users expect:
+`reset(*, seed=None, options=None) -> (obs, info)`, observation and action spaces, metadata,
+render modes, `close()`, `np_random`, `unwrapped`, `spec`, an episode-length option, a reward
+hook, a normalised action mode and an explicit out-of-range rule. It subclasses `gymnasium.Env`
+when gymnasium is importable and works the same without it.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import warnings
+
+import numpy as np
+
+from . import _core
+from .spaces import HAVE_GYMNASIUM, _check_seed, box, dict_space
+
+if HAVE_GYMNASIUM:  # pragma: no cover
+    import gymnasium as _gym
+
+    _Base = _gym.Env
+else:
+    _Base = object
+
+JOINT_NAMES = list(_core.JOINT_NAMES)
+SENSOR_NAMES = list(_core.OBSERVATION_NAMES)  # the 30 entries a Controller reads
+_LEGS = ["R1", "R2", "R3", "L1", "L2", "L3"]
+
+# (dict key, entry names, low, high) in observation order. The first six groups are the
+# sensor frame a Controller reads; angles of hinge joints are not wrapped, so unbounded.
+_INF = math.inf
+OBSERVATION_GROUPS = [
+    ("joint_angle_rad", JOINT_NAMES, -_INF, _INF),
+    ("foot_contact", [f"contact.{leg}" for leg in _LEGS], 0.0, 1.0),
+    ("range", ["range.left", "range.right"], 0.0, 1.0),
+    ("roll_rad", ["roll"], -math.pi, math.pi),
+    ("pitch_rad", ["pitch"], -math.pi / 2, math.pi / 2),
+    ("yaw_rad", ["yaw"], -math.pi, math.pi),
+    ("joint_velocity_rad_s", [f"vel.{j}" for j in JOINT_NAMES], -_INF, _INF),
+    ("body_linear_velocity_m_s", ["body.vx", "body.vy", "body.vz"], -_INF, _INF),
+    ("body_angular_velocity_rad_s", ["body.wx", "body.wy", "body.wz"], -_INF, _INF),
+    ("body_quaternion", ["body.qw", "body.qx", "body.qy", "body.qz"], -1.0, 1.0),
+    ("foot_force_n", [f"force.{leg}" for leg in _LEGS], 0.0, _INF),
+]
+OBSERVATION_NAMES = [n for _, names, _, _ in OBSERVATION_GROUPS for n in names]
+_SCALAR_GROUPS = {"roll_rad", "pitch_rad", "yaw_rad"}
+_N_SENSOR = len(SENSOR_NAMES)
+
+ACTION_MODES = ("raw", "normalized")
+OUT_OF_RANGE = ("refuse", "clamp")
+OBSERVATION_MODES = ("array", "dict")
+RENDER_MODES = ("rgb_array",)
+RENDER_FPS = 27  # one frame per control step (1/27 s)
+
+
+def progress_reward(env, obs, action, info):
+    """The default reward: forward progress of the rear segment's centre of mass along world
+    x during the step (m). The rewards of an episode sum to info["distance_m"]."""
+    return info["progress_m"]
+
+
+class EnvSpec:
+    """What `neurohex.make(id)` built: the id, the keyword arguments, the episode length."""
+
+    def __init__(self, id, kwargs, max_episode_steps):
+        self.id = id
+        self.entry_point = "neurohex.envs:Env"
+        self.kwargs = dict(kwargs)
+        self.max_episode_steps = max_episode_steps
+        self.reward_threshold = None
+        self.nondeterministic = False
+
+    def make(self, **overrides):
+        kwargs = {**self.kwargs, **overrides}
+        return Env(**kwargs, _spec_id=self.id)
+
+    def __repr__(self):
+        return f"EnvSpec(id={self.id!r}, kwargs={self.kwargs!r})"
+
+
+def _group_slices():
+    out, at = {}, 0
+    for key, names, _, _ in OBSERVATION_GROUPS:
+        out[key] = slice(at, at + len(names))
+        at += len(names)
+    return out
+
+
+_SLICES = _group_slices()
+
+
+def observation_dict(obs):
+    """The named view of an observation array: {group: array} (scalars as 0-d arrays)."""
+    obs = np.asarray(obs)
+    return {k: (obs[s][0].copy() if k in _SCALAR_GROUPS else obs[s].copy())
+            for k, s in _SLICES.items()}
+
+
+class Env(_Base):
+    """The simulated AMOS-II on a terrain, in Gymnasium's convention.
+
+    Env(scenario="flat", *, render_mode=None, max_episode_steps=None, reward="progress",
+        action_mode="raw", out_of_range="refuse", observation_mode="array", gait=None,
+        seed=0, controller=None, world=None, render_width=320, render_height=240,
+        camera=None, **terrain)
+
+    scenario:          flat, gap, obstacle, stairs, uneven
+    render_mode:       None or "rgb_array" (render() returns an (H, W, 3) uint8 array)
+    max_episode_steps: truncate after this many steps (default and maximum: the scenario's time
+                       limit / (1/27 s))
+    reward:            "progress" (forward progress, m) or a callable
+                       reward(env, obs, action, info) -> float
+    action_mode:       "raw" (19 joint targets in rad, inside the joint ranges) or "normalized"
+                       ([-1, 1] per joint, mapped linearly onto the joint's range)
+    out_of_range:      "refuse" (ValueError naming the joint) or "clamp" (np.clip onto the
+                       action space); never silent
+    observation_mode:  "array" (shape (65,), OBSERVATION_NAMES) or "dict" (OBSERVATION_GROUPS)
+    The other keywords are those of neurohex._core.Env (docs/python.md).
+    """
+
+    metadata = {"render_modes": list(RENDER_MODES), "render_fps": RENDER_FPS}
+
+    def __init__(self, scenario="flat", *, render_mode=None, max_episode_steps=None,
+                 reward="progress", action_mode="raw", out_of_range="refuse",
+                 observation_mode="array", gait=None, seed=0, controller=None, world=None,
+                 render_width=320, render_height=240, camera=None, _spec_id=None, **terrain):
+        _choose("render_mode", render_mode, (None, *RENDER_MODES))
+        _choose("action_mode", action_mode, ACTION_MODES)
+        _choose("out_of_range", out_of_range, OUT_OF_RANGE)
+        _choose("observation_mode", observation_mode, OBSERVATION_MODES)
+        if not (reward == "progress" or callable(reward)):
+            raise ValueError(f"Env: reward = {reward!r} is unknown (valid: \"progress\" or a "
+                             "callable reward(env, obs, action, info) -> float)")
+        seed = _check_seed(seed)
+        self._kwargs = dict(scenario=scenario, render_mode=render_mode,
+                            max_episode_steps=max_episode_steps, reward=reward,
+                            action_mode=action_mode, out_of_range=out_of_range,
+                            observation_mode=observation_mode, gait=gait, seed=seed,
+                            controller=controller, world=world, render_width=render_width,
+                            render_height=render_height, camera=camera, **terrain)
+        self._core = _core.Env(scenario=scenario, gait=gait, seed=seed, controller=controller,
+                               world=world, render_width=render_width,
+                               render_height=render_height, camera=camera, **terrain)
+        limit = round(self._core.time_limit_s / self._core.dt)
+        if max_episode_steps is None:
+            max_episode_steps = limit
+        if (isinstance(max_episode_steps, bool) or not isinstance(max_episode_steps, int)
+                or not 1 <= max_episode_steps <= limit):
+            raise ValueError(f"Env: max_episode_steps = {max_episode_steps!r} is outside the "
+                             f"allowed range [1, {limit}] (the {scenario} scenario's time limit "
+                             f"{self._core.time_limit_s:g} s at 27 steps/s)")
+        self.max_episode_steps = max_episode_steps
+        self.render_mode = render_mode
+        self.action_mode = action_mode
+        self.out_of_range = out_of_range
+        self.observation_mode = observation_mode
+        self.reward_fn = progress_reward if reward == "progress" else reward
+        ranges = self._core.ctrl_range
+        self._low, self._high = ranges[:, 0].copy(), ranges[:, 1].copy()
+        if action_mode == "raw":
+            self.action_space = box(self._low, self._high, dtype=np.float64)
+        else:
+            self.action_space = box(-np.ones(19), np.ones(19), dtype=np.float64)
+        self.observation_space = _observation_space(observation_mode)
+        self.spec = EnvSpec(_spec_id or f"Amos{scenario.capitalize()}-v0",
+                            {k: v for k, v in self._kwargs.items() if k != "seed"} | {"seed": seed},
+                            max_episode_steps)
+        self._np_random = None
+        self._np_random_seed = None
+        self._steps = 0
+        self._frame = None
+        self._done = False
+        self._closed = False
+
+    # --- Gymnasium API -------------------------------------------------------------------
+    def reset(self, *, seed=None, options=None):
+        """Starts an episode. seed: the episode seed (start pose, sensor noise, uneven height
+        field); None = the previous episode's seed + 1 (the first: the constructor's seed).
+        options: must be None or {} (no reset options exist). Returns (obs, info)."""
+        self._require_open()
+        seed = _check_seed(seed)
+        if options:
+            if not isinstance(options, dict):
+                raise TypeError(f"Env.reset: options must be a dict or None, got "
+                                f"{type(options).__name__}")
+            raise ValueError(f"Env.reset: unknown options {sorted(options)} (valid: none; "
+                             "terrain and episode settings are constructor keywords)")
+        self._frame = self._core.reset(seed)
+        self._np_random = np.random.default_rng(self._core.seed)
+        self._np_random_seed = self._core.seed
+        self._steps = 0
+        self._done = False
+        info = self._info(0.0)
+        return self._observation(), info
+
+    def step(self, action=None):
+        """One control step (1/27 s). action: shape (19,) in the action mode's units; None =
+        the built-in controller acts (Env(controller=...)). Returns (obs, reward, terminated,
+        truncated, info)."""
+        self._require_open()
+        if self._done:
+            raise RuntimeError("Env.step: the episode is over; call reset()")
+        targets = None if action is None else self.to_radians(action)
+        self._frame, progress, terminated, truncated, info = self._core.step(targets)
+        self._steps += 1
+        info["progress_m"] = progress
+        obs = self._observation()
+        if not terminated and self._steps >= self.max_episode_steps:
+            truncated = True
+        self._done = bool(terminated or truncated)
+        reward = float(self.reward_fn(self, obs, action, info))
+        return obs, reward, bool(terminated), bool(truncated), info
+
+    def render(self):
+        """The scene as an (render_height, render_width, 3) uint8 array ("rgb_array"); with
+        render_mode None a warning and None, as in Gymnasium."""
+        self._require_open()
+        if self.render_mode is None:
+            warnings.warn("Env.render: render_mode is None; build the Env with "
+                          "render_mode=\"rgb_array\"", stacklevel=2)
+            return None
+        return self._core.render()
+
+    def close(self):
+        """Frees the simulation and the renderer; idempotent. A closed Env refuses reset/step."""
+        self._core = None
+        self._closed = True
+
+    @property
+    def unwrapped(self):
+        return self
+
+    @property
+    def np_random(self):
+        """numpy Generator seeded with the current episode's seed (reset) or the constructor's."""
+        if self._np_random is None:
+            self._np_random = np.random.default_rng(self._kwargs["seed"])
+            self._np_random_seed = self._kwargs["seed"]
+        return self._np_random
+
+    @np_random.setter
+    def np_random(self, value):
+        self._np_random = value
+
+    @property
+    def np_random_seed(self):
+        return self._np_random_seed
+
+    # --- actions and observations --------------------------------------------------------
+    def to_radians(self, action):
+        """The action (in the action mode's units) as 19 joint targets in radians, checked:
+        ValueError for a wrong shape, dtype, a non-finite entry or (out_of_range="refuse") an
+        entry outside the action space."""
+        a = np.asarray(action)
+        if a.dtype.kind not in "fiu":
+            raise ValueError(f"Env.step: action: expected a float array of shape (19,), got "
+                             f"dtype {a.dtype}")
+        if a.shape != (19,):
+            raise ValueError(f"Env.step: action: expected a float array of shape (19,), got "
+                             f"shape {a.shape}")
+        a = a.astype(np.float64)
+        bad = ~np.isfinite(a)
+        if bad.any():
+            i = int(np.argmax(bad))
+            raise ValueError(f"Env.step: action[{i}] ({JOINT_NAMES[i]}) is not finite")
+        lo, hi = self.action_space.low, self.action_space.high
+        outside = (a < lo) | (a > hi)
+        if outside.any():
+            if self.out_of_range == "refuse":
+                i = int(np.argmax(outside))
+                raise ValueError(
+                    f"Env.step: action[{i}] ({JOINT_NAMES[i]}) = {a[i]:.6g} is outside the action "
+                    f"space [{lo[i]:.6g}, {hi[i]:.6g}] ({self.action_mode}); clip it, or build "
+                    "the Env with out_of_range=\"clamp\"")
+            a = np.clip(a, lo, hi)
+        if self.action_mode == "normalized":
+            a = self._low + (a + 1.0) * 0.5 * (self._high - self._low)
+        return a
+
+    def from_radians(self, targets):
+        """19 joint targets in radians as an action of this Env's mode (the inverse of
+        to_radians, before the range check)."""
+        q = np.asarray(targets, dtype=np.float64)
+        if self.action_mode == "raw":
+            return q.copy()
+        return 2.0 * (q - self._low) / (self._high - self._low) - 1.0
+
+    def _observation(self):
+        obs = np.concatenate((self._frame, self._core._extra_observation()))
+        return observation_dict(obs) if self.observation_mode == "dict" else obs
+
+    def _info(self, progress):
+        info = self._core.info
+        info["progress_m"] = progress
+        return info
+
+    def _require_open(self):
+        if self._closed:
+            raise RuntimeError("Env: the environment is closed (close() was called)")
+
+    # --- the C++ Env's other attributes --------------------------------------------------
+    def stand_action(self):
+        """The stand posture as an action of this Env's mode."""
+        return self.from_radians(self._core.stand_action())
+
+    def __getattr__(self, name):
+        # qpos, qvel, body_pos, body_quat, body_names, geom_names, contacts, foot_forces,
+        # ctrl_range, mjcf(), write_mjcf(), info, last_action, scenario, gait, seed, dt,
+        # time_limit_s, controller, world_params: from the C++ Env.
+        if name.startswith("__") or name in ("_core", "_closed"):
+            raise AttributeError(name)
+        if self.__dict__.get("_closed"):
+            raise RuntimeError("Env: the environment is closed (close() was called)")
+        core = self.__dict__.get("_core")
+        if core is None:
+            raise AttributeError(name)
+        return getattr(core, name)
+
+    def __repr__(self):
+        return f"<neurohex.Env {self.spec.id} seed={self._kwargs['seed']}>"
+
+
+def _choose(key, value, allowed):
+    if value not in allowed:
+        raise ValueError(f"Env: {key} = {value!r} is unknown (valid: "
+                         + ", ".join(repr(a) for a in allowed) + ")")
+
+
+def _observation_space(mode):
+    lows = np.concatenate([np.full(len(n), lo) for _, n, lo, _ in OBSERVATION_GROUPS])
+    highs = np.concatenate([np.full(len(n), hi) for _, n, _, hi in OBSERVATION_GROUPS])
+    if mode == "array":
+        return box(lows, highs, dtype=np.float64)
+    return dict_space({
+        key: box(lo, hi, shape=() if key in _SCALAR_GROUPS else (len(names),), dtype=np.float64)
+        for key, names, lo, hi in OBSERVATION_GROUPS})
