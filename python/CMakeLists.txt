@@ -36,6 +36,8 @@ pybind11_add_module(neurohex_python MODULE NO_EXTRAS
   src/env.cpp
   src/bind_env.cpp
   src/bind_mujoco.cpp
+  src/env_state.cpp
+  src/bind_state.cpp
   src/bench.cpp)
 target_include_directories(neurohex_python PRIVATE src)
 target_compile_definitions(neurohex_python PRIVATE NEUROHEX_VERSION="${PROJECT_VERSION}")
@@ -62,16 +64,27 @@ endforeach()
 add_custom_target(neurohex_python_sources ALL DEPENDS ${_neurohex_py_copies})
 add_dependencies(neurohex_python neurohex_python_sources)
 
-# Install: Debian's python3 reads <prefix>/lib/python3.X/dist-packages for prefix /usr/local
-# and /usr/lib/python3/dist-packages for prefix /usr.
-if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+# Install: Debian's python3 reads <prefix>/lib/python3.X/dist-packages for prefix /usr/local,
+# /usr/lib/python3/dist-packages for prefix /usr and ~/.local/lib/python3.X/site-packages (the
+# user site) for prefix ~/.local. Another Python (a venv's, -DPython3_EXECUTABLE=...) installs
+# into its own site-packages (sysconfig's platlib, an absolute path).
+execute_process(
+  COMMAND ${Python3_EXECUTABLE} -c "import sys, sysconfig; print(sysconfig.get_path('platlib') + ';' + str(sys.prefix != sys.base_prefix))"
+  OUTPUT_VARIABLE _neurohex_py_site OUTPUT_STRIP_TRAILING_WHITESPACE)
+list(GET _neurohex_py_site 0 _neurohex_py_platlib)
+list(GET _neurohex_py_site 1 _neurohex_py_in_venv)
+set(_neurohex_py_version "${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}")
+if(_neurohex_py_in_venv STREQUAL "True")
+  set(_neurohex_py_default "${_neurohex_py_platlib}")
+elseif(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
   set(_neurohex_py_default "lib/python3/dist-packages")
+elseif(CMAKE_INSTALL_PREFIX STREQUAL "$ENV{HOME}/.local")
+  set(_neurohex_py_default "lib/python${_neurohex_py_version}/site-packages")
 else()
-  set(_neurohex_py_default
-      "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages")
+  set(_neurohex_py_default "lib/python${_neurohex_py_version}/dist-packages")
 endif()
 set(NEUROHEX_PYTHON_INSTALL_DIR "${_neurohex_py_default}"
-    CACHE STRING "Where cmake --install puts the neurohex package (relative to the prefix)")
+    CACHE STRING "Where cmake --install puts the neurohex package (relative to the prefix, or absolute)")
 install(TARGETS neurohex_python LIBRARY DESTINATION "${NEUROHEX_PYTHON_INSTALL_DIR}/neurohex"
         COMPONENT python)
 install(FILES ${NEUROHEX_PY_SOURCES} DESTINATION "${NEUROHEX_PYTHON_INSTALL_DIR}/neurohex"

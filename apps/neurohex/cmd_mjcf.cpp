@@ -1,5 +1,5 @@
 /// `neurohex mjcf`: writes a scenario's scene as MJCF (the robot at its start pose for the
-/// seed, as a keyframe "start"), for MuJoCo's own tools, e.g. the `simulate` viewer
+/// seed, as a keyframe "start"), for MuJoCo's own tools, e.g. the `mujoco-simulate` viewer
 /// (docs/python.md, "The scene in MuJoCo's viewer").
 #include <fmt/format.h>
 
@@ -39,7 +39,8 @@ void write_mjcf(const MjcfOptions& o) {
   world.reset(static_cast<std::uint64_t>(o.seed));
   for (const auto& path : sim::write_scene(world, o.out)) std::cout << "wrote " << path << "\n";
   std::cout << fmt::format(
-      "open it in MuJoCo's viewer: simulate {}  (then load key 'start' to see the start pose)\n",
+      "open it in MuJoCo's viewer: mujoco-simulate {} (Debian package libmujoco-samples), then "
+      "load the key 'start' for the start pose\n",
       o.out);
 }
 

@@ -38,6 +38,7 @@ from .envs import (  # noqa: F401
     SENSOR_NAMES,
     Env,
     EnvSpec,
+    EnvState,
     observation_dict,
     progress_reward,
 )
@@ -48,6 +49,7 @@ __all__ = [
     "CONTROL_STEP_S",
     "ENV_IDS",
     "EnvSpec",
+    "EnvState",
     "MUJOCO_VERSION",
     "OBSERVATION_GROUPS",
     "SENSOR_NAMES",
@@ -70,3 +72,33 @@ __all__ = [
     "read_series",
     "train_length",
 ]
+
+
+def _controller_reduce(self):
+    """pickle of a Controller: its parameters, gait, learning flag and the six forward models
+    as a weights file (what `save_weights` writes). The unpickled controller is the pickled one
+    after reset(): same learned weights, a new episode (CPG phase, filters and integrators
+    restart). copy.deepcopy copies everything, including the episode state."""
+    import os
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as folder:
+        path = os.path.join(folder, "weights.json")
+        self.save_weights(path)
+        with open(path, encoding="utf-8") as f:
+            text = f.read()
+    return (_controller_from_pickle, (self.gait, self.params, text, self.learning))
+
+
+def _controller_from_pickle(gait, params, weights_text, learning):
+    import os
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as folder:
+        path = os.path.join(folder, "weights.json")
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(weights_text)
+        return Controller(gait=gait, weights=path, params=params, learning=learning)
+
+
+Controller.__reduce__ = _controller_reduce

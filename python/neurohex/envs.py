@@ -249,6 +249,63 @@ class Env(_Base):
     def np_random_seed(self):
         return self._np_random_seed
 
+    # --- save, restore, copy -------------------------------------------------------------
+    def get_state(self):
+        """Everything the future of this Env depends on: the MuJoCo data, the world's noise
+        generator and sensor filters, the episode's metrics, a copy of the built-in controller
+        (every weight, reservoir state, CPG phase and filter), np_random. set_state(state)
+        makes the next steps bit-identical to those that followed get_state()."""
+        self._require_open()
+        py = {"steps": self._steps, "done": self._done,
+              "frame": None if self._frame is None else self._frame.copy(),
+              "np_random": None if self._np_random is None
+              else copy.deepcopy(self._np_random.bit_generator.state),
+              "np_random_seed": self._np_random_seed}
+        return EnvState(self._core._get_state(), py)
+
+    def set_state(self, state):
+        """Restores a get_state() of this Env or of another Env of the same scene (scenario,
+        terrain, world parameters) and version. ValueError for another scene or version;
+        TypeError for something that is not an EnvState."""
+        self._require_open()
+        if not isinstance(state, EnvState):
+            raise TypeError(f"Env.set_state: expected a neurohex.EnvState (from get_state()), "
+                            f"got {type(state).__name__}")
+        if state.version != _core.__version__:
+            raise ValueError(f"Env.set_state: the state is of neurohex {state.version}, this is "
+                             f"{_core.__version__}")
+        self._core._set_state(state._core)
+        py = state._py
+        self._steps, self._done = py["steps"], py["done"]
+        self._frame = None if py["frame"] is None else py["frame"].copy()
+        self._np_random_seed = py["np_random_seed"]
+        if py["np_random"] is None:
+            self._np_random = None
+        else:
+            self._np_random = np.random.default_rng()
+            self._np_random.bit_generator.state = copy.deepcopy(py["np_random"])
+
+    def __deepcopy__(self, memo):
+        self._require_open()
+        kwargs = dict(self._kwargs)
+        if isinstance(kwargs["controller"], _core.Controller):
+            kwargs["controller"] = copy.deepcopy(kwargs["controller"], memo)
+        other = Env(**kwargs, _spec_id=self.spec.id)
+        other.set_state(self.get_state())
+        memo[id(self)] = other
+        return other
+
+    def __reduce__(self):
+        self._require_open()
+        if self._kwargs["controller"] is not None:
+            raise TypeError("Env: an Env with a built-in controller cannot be pickled (the "
+                            "controller's episode state has no serial form); use "
+                            "copy.deepcopy or get_state()/set_state() in one process, or "
+                            "pickle an Env(controller=None)")
+        state = self.get_state()
+        return (_unpickle_env, (self._kwargs, self.spec.id, _core.__version__,
+                                self._core._state_to_bytes(state._core), state._py))
+
     # --- actions and observations --------------------------------------------------------
     def to_radians(self, action):
         """The action (in the action mode's units) as 19 joint targets in radians, checked:
@@ -321,6 +378,38 @@ class Env(_Base):
 
     def __repr__(self):
         return f"<neurohex.Env {self.spec.id} seed={self._kwargs['seed']}>"
+
+
+class EnvState:
+    """A saved Env (Env.get_state()); opaque. `steps` and `seed` say where it was taken."""
+
+    def __init__(self, core, py, version=None):
+        self._core = core
+        self._py = py
+        self.version = version or _core.__version__
+
+    @property
+    def steps(self):
+        return self._py["steps"]
+
+    @property
+    def seed(self):
+        return self._core.seed
+
+    def __deepcopy__(self, memo):
+        return self  # immutable: set_state copies from it
+
+    def __repr__(self):
+        return f"<neurohex.EnvState step {self.steps} of seed {self.seed}>"
+
+
+def _unpickle_env(kwargs, spec_id, version, core_bytes, py):
+    if version != _core.__version__:
+        raise ValueError(f"neurohex: the pickled Env is of neurohex {version}, this is "
+                         f"{_core.__version__}")
+    env = Env(**kwargs, _spec_id=spec_id)
+    env.set_state(EnvState(env._core._state_from_bytes(core_bytes), py, version))
+    return env
 
 
 def _choose(key, value, allowed):

@@ -34,12 +34,13 @@ py::array_t<double> copy_rows(const mjtNum* values, int rows, int cols) {
   return to_array(values, static_cast<std::size_t>(rows), static_cast<std::size_t>(cols));
 }
 
-/// Velocity of each robot joint (rad/s), robot.hpp order.
+/// Velocity of each robot joint (rad/s), robot.hpp order: actuator i drives joint i
+/// (sim/mjcf.hpp), so its transmission names the joint.
 std::vector<double> joint_velocities(const sim::World& w) {
   const mjModel* m = w.model();
   std::vector<double> v(kJointCount);
   for (int i = 0; i < kJointCount; ++i) {
-    const int j = mj_name2id(m, mjOBJ_JOINT, sim::mj_joint_name(i).c_str());
+    const int j = m->actuator_trnid[2 * i];
     v[static_cast<std::size_t>(i)] = w.data()->qvel[m->jnt_dofadr[j]];
   }
   return v;

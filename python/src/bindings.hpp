@@ -17,6 +17,8 @@ void bind_controller(py::module_& m);
 void bind_env(py::module_& m);
 /// MuJoCo access on neurohex._core.Env (bind_mujoco.cpp); after bind_env.
 void bind_mujoco(py::module_& m);
+/// neurohex.EnvState, Env state methods, Controller copies (bind_state.cpp); after both.
+void bind_state(py::module_& m);
 /// neurohex._bench_world_steps, neurohex._bench_env_steps (bench.cpp).
 void bind_bench(py::module_& m);
 

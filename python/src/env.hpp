@@ -65,6 +65,8 @@ struct EnvConfig {
   render::CameraParams camera;
 };
 
+struct EnvState;
+
 class Env {
  public:
   explicit Env(EnvConfig config);
@@ -89,6 +91,9 @@ class Env {
   /// Wall time spent inside World::step since construction (s): what the overhead
   /// measurement subtracts from the time of a whole Env.step (docs/python.md).
   double world_step_seconds() const { return world_step_s_; }
+  /// Save and restore (env_state.hpp, env_state.cpp).
+  EnvState save_state() const;
+  void restore_state(const EnvState& state);
 
  private:
   void observe(const sim::BodyPose& pose);

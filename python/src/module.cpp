@@ -55,5 +55,6 @@ PYBIND11_MODULE(_core, m) {
   nhp::bind_controller(m);
   nhp::bind_env(m);
   nhp::bind_mujoco(m);
+  nhp::bind_state(m);
   nhp::bind_bench(m);
 }

@@ -24,7 +24,7 @@ cases:
     about: no sub-command at all
     argv: []
     exit: 2
-    stderr: "neurohex: give a command: fm, gait, limits, reproduce, run, sweep, train"
+    stderr: "neurohex: give a command: fm, gait, limits, mjcf, reproduce, run, sweep, train"
   - id: unknown-subcommand
     about: a sub-command that does not exist
     argv: [fly]
@@ -863,3 +863,25 @@ cases:
     argv: [sweep, merge, sw, --out, file.txt/merged]
     exit: 2
     stderr: "--out file.txt/merged: cannot create the folder"
+
+  # ---- mjcf ---------------------------------------------------------------------------------
+  - id: mjcf-no-out
+    about: mjcf without the file to write
+    argv: [mjcf, --scenario, gap]
+    exit: 2
+    stderr: "--out is required"
+  - id: mjcf-unknown-scenario
+    about: mjcf of a scenario that does not exist
+    argv: [mjcf, --scenario, moon, --out, scene.xml]
+    exit: 2
+    stderr: "moon"
+  - id: mjcf-bad-gap-width
+    about: mjcf with a gap width out of range
+    argv: [mjcf, --scenario, gap, --gap-width, "3", --out, scene.xml]
+    exit: 2
+    stderr: "gap_width_m"
+  - id: mjcf-unwritable-out
+    about: mjcf into a folder that does not exist
+    argv: [mjcf, --scenario, flat, --out, missing/scene.xml]
+    exit: 2
+    stderr: "missing"

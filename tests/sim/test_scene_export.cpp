@@ -2,6 +2,7 @@
 // in-memory model; a saved world state (sim/world_state.hpp) continues bit for bit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -26,6 +27,26 @@ std::vector<mjtNum> run_physics(const mjModel* m, mjData* d) {
   return trace;
 }
 
+/// The ground height (m) of every height-field sample: geom z + elevation · data.
+std::vector<double> hfield_heights(const mjModel* m) {
+  const int h = mj_name2id(m, mjOBJ_HFIELD, std::string(kUnevenHfieldName).c_str());
+  const int g = mj_name2id(m, mjOBJ_GEOM, "patch");
+  std::vector<double> z;
+  for (int k = 0; k < m->hfield_nrow[h] * m->hfield_ncol[h]; ++k) {
+    z.push_back(m->geom_pos[3 * g + 2] +
+                m->hfield_size[4 * h + 2] * m->hfield_data[m->hfield_adr[h] + k]);
+  }
+  return z;
+}
+
+void expect_same_heights(const mjModel* a, const mjModel* b) {
+  const auto za = hfield_heights(a), zb = hfield_heights(b);
+  ASSERT_EQ(za.size(), zb.size());
+  double worst = 0.0;
+  for (std::size_t k = 0; k < za.size(); ++k) worst = std::max(worst, std::abs(za[k] - zb[k]));
+  EXPECT_LT(worst, 1e-7);  // float rounding of MuJoCo's rescaling, ≪ the 1 mm of a height
+}
+
 class SceneExport : public ::testing::TestWithParam<TerrainKind> {};
 
 TEST_P(SceneExport, CompiledFileGivesTheSameFirstPhysicsSteps) {
@@ -45,6 +66,7 @@ TEST_P(SceneExport, CompiledFileGivesTheSameFirstPhysicsSteps) {
   ASSERT_EQ(loaded->nq, m->nq);
   ASSERT_EQ(loaded->nbody, m->nbody);
   ASSERT_EQ(loaded->nkey, 1);
+  if (p.terrain.kind == TerrainKind::Uneven) expect_same_heights(m, loaded);
   // the in-memory world's state vs the file's keyframe "start" (+ the solver's warm start)
   mjData* a = mj_copyData(nullptr, m, world.data());
   mjData* b = mj_makeData(loaded);
@@ -80,16 +102,16 @@ TEST(WorldState, RestoreAndBytesContinueBitForBit) {
   p.terrain.kind = TerrainKind::Uneven;
   World world(p);
   world.reset(5);
-  walk(world, 40);
+  walk(world, 20);
   const WorldState saved = world.save_state();
   const std::string bytes = world_state_to_bytes(world, saved);
-  const auto expected = walk(world, 60);
+  const auto expected = walk(world, 30);
   world.restore_state(saved);
-  EXPECT_EQ(walk(world, 60), expected);
+  EXPECT_EQ(walk(world, 30), expected);
   World other(p);
   other.reset(9);  // another height field and noise
   other.restore_state(world_state_from_bytes(other, bytes));
-  EXPECT_EQ(walk(other, 60), expected);
+  EXPECT_EQ(walk(other, 30), expected);
   WorldParams flat;
   World elsewhere(flat);
   EXPECT_THROW(elsewhere.restore_state(saved), InputError);

@@ -1,0 +1,40 @@
+/// Save, restore and copy: neurohex._core.EnvState, Env._get_state/_set_state and their
+/// bytes (env_state.hpp), and copy/deepcopy of neurohex.Controller (a C++ copy: every weight,
+/// reservoir state, CPG phase and filter). Added to the classes bind_env.cpp and
+/// bind_controller.cpp define.
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <string>
+
+#include "bindings.hpp"
+#include "controller_py.hpp"
+#include "env.hpp"
+#include "env_state.hpp"
+
+namespace neurohex::python {
+
+void bind_state(py::module_& m) {
+  py::class_<EnvState>(m, "EnvState",
+                       "A saved Env (opaque): Env.get_state() / Env.set_state(state).")
+      .def_property_readonly("steps", [](const EnvState& s) { return s.metrics.steps; })
+      .def_property_readonly("seed", [](const EnvState& s) { return s.episode_seed; });
+  auto env = py::reinterpret_borrow<py::class_<Env>>(m.attr("Env"));
+  env.def("_get_state", [](const Env& e) { return e.save_state(); })
+      .def("_set_state", [](Env& e, const EnvState& s) { e.restore_state(s); })
+      .def("_state_to_bytes",
+           [](const Env& e, const EnvState& s) { return py::bytes(env_state_to_bytes(e, s)); })
+      .def("_state_from_bytes", [](const Env& e, const py::bytes& b) {
+        return env_state_from_bytes(e, std::string(b));
+      });
+  auto controller = py::reinterpret_borrow<py::class_<PyController, std::shared_ptr<PyController>>>(
+      m.attr("Controller"));
+  controller
+      .def("__copy__", [](const PyController& c) { return std::make_shared<PyController>(c); })
+      .def(
+          "__deepcopy__",
+          [](const PyController& c, const py::dict&) { return std::make_shared<PyController>(c); },
+          py::arg("memo"));
+}
+
+}  // namespace neurohex::python
