@@ -13,9 +13,11 @@ project's CPG (neurohex.Cpg, fed the observation) with four searched parameters:
 
 Every candidate is scored on the same `--episodes` seeds (a fair comparison); the actions are
 normalised ([-1, 1] per joint) and clamped explicitly onto the joint ranges. Deterministic for
-a given --seed. About 15 s with the defaults:
+a given --seed. With the defaults it uses about 3 s of CPU (19 s of wall time on a
+loaded 2-core machine) and prints, as its last line, `best return +0.429 m over 200 steps
+with mi = 0.158, ctr_gain = 1.413, fti_gain = 1.107, tc_gain = 1.229`:
 
-    PYTHONPATH=build/python /usr/bin/python3 examples/random_search.py --candidates 12
+    PYTHONPATH=build/python /usr/bin/python3 examples/random_search.py
 """
 
 import argparse

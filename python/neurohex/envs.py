@@ -164,6 +164,8 @@ class Env(_Base):
             self.action_space = box(self._low, self._high, dtype=np.float64)
         else:
             self.action_space = box(-np.ones(19), np.ones(19), dtype=np.float64)
+        self._space_low = np.asarray(self.action_space.low, dtype=np.float64)
+        self._space_high = np.asarray(self.action_space.high, dtype=np.float64)
         self.observation_space = _observation_space(observation_mode)
         self.spec = EnvSpec(_spec_id or f"Amos{scenario.capitalize()}-v0",
                             {k: v for k, v in self._kwargs.items() if k != "seed"} | {"seed": seed},
@@ -318,21 +320,20 @@ class Env(_Base):
         if a.shape != (19,):
             raise ValueError(f"Env.step: action: expected a float array of shape (19,), got "
                              f"shape {a.shape}")
-        a = a.astype(np.float64)
-        bad = ~np.isfinite(a)
-        if bad.any():
-            i = int(np.argmax(bad))
-            raise ValueError(f"Env.step: action[{i}] ({JOINT_NAMES[i]}) is not finite")
-        lo, hi = self.action_space.low, self.action_space.high
-        outside = (a < lo) | (a > hi)
-        if outside.any():
+        a = a.astype(np.float64)  # a copy: the caller's array is never changed
+        lo, hi = self._space_low, self._space_high
+        if not ((a >= lo) & (a <= hi)).all():  # NaN fails both comparisons
+            bad = ~np.isfinite(a)
+            if bad.any():
+                i = int(np.argmax(bad))
+                raise ValueError(f"Env.step: action[{i}] ({JOINT_NAMES[i]}) is not finite")
             if self.out_of_range == "refuse":
-                i = int(np.argmax(outside))
+                i = int(np.argmax((a < lo) | (a > hi)))
                 raise ValueError(
                     f"Env.step: action[{i}] ({JOINT_NAMES[i]}) = {a[i]:.6g} is outside the action "
                     f"space [{lo[i]:.6g}, {hi[i]:.6g}] ({self.action_mode}); clip it, or build "
                     "the Env with out_of_range=\"clamp\"")
-            a = np.clip(a, lo, hi)
+            np.clip(a, lo, hi, out=a)
         if self.action_mode == "normalized":
             a = self._low + (a + 1.0) * 0.5 * (self._high - self._low)
         return a
@@ -346,7 +347,7 @@ class Env(_Base):
         return 2.0 * (q - self._low) / (self._high - self._low) - 1.0
 
     def _observation(self):
-        obs = np.concatenate((self._frame, self._core._extra_observation()))
+        obs = self._core._observation()
         return observation_dict(obs) if self.observation_mode == "dict" else obs
 
     def _info(self, progress):

@@ -51,12 +51,16 @@ std::array<double, kLegCount> sensor_foot_forces(const sim::World& w) {
   return w.params().sensors.foot_force_mean ? w.foot_forces_mean_n() : w.foot_forces_n();
 }
 
-/// Joint velocities (19), rear-segment linear velocity (3, world frame, m/s), angular
-/// velocity (3, body frame, rad/s), orientation quaternion (4, w x y z), foot forces (6, N).
-py::array_t<double> extra_observation(const Env& env) {
+/// The Env observation (kEnvObservationSize): the sensor frame (kObservationSize), then joint
+/// velocities (19), rear-segment linear velocity (3, world frame, m/s), angular velocity (3,
+/// body frame, rad/s), orientation quaternion (4, w x y z), foot forces (6, N).
+py::array_t<double> env_observation(const Env& env) {
   const sim::World& w = env.world();
   const mjData* d = w.data();
-  std::vector<double> out = joint_velocities(w);
+  std::vector<double> out(kObservationSize);
+  frame_to_values(env.frame(), out.data());
+  const auto v = joint_velocities(w);
+  out.insert(out.end(), v.begin(), v.end());
   out.insert(out.end(), d->qvel + kRootLinearDof, d->qvel + kRootLinearDof + kVec3);
   out.insert(out.end(), d->qvel + kRootAngularDof, d->qvel + kRootAngularDof + kVec3);
   out.insert(out.end(), d->qpos + kRootQuatQpos, d->qpos + kRootQuatQpos + kQuat);
@@ -165,7 +169,7 @@ void bind_mujoco(py::module_& m) {
       .def_property_readonly(
           "mass_kg", [](const Env& e) { return e.world().mass_kg(); },
           "Total mass of the robot model (kg).")
-      .def("_extra_observation", &extra_observation)
+      .def("_observation", &env_observation)
       .def(
           "mjcf", [](const Env& e) { return sim::export_scene(e.world(), "scene.hfield.bin").xml; },
           "The scene as an MJCF document with a keyframe 'start' = the current state.")
