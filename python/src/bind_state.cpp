@@ -29,11 +29,9 @@ void bind_state(py::module_& m) {
       });
   auto controller = py::reinterpret_borrow<py::class_<PyController, std::shared_ptr<PyController>>>(
       m.attr("Controller"));
-  controller
-      .def("__copy__", [](const PyController& c) { return std::make_shared<PyController>(c); })
+  controller.def("__copy__", [](const PyController& c) { return c.clone(); })
       .def(
-          "__deepcopy__",
-          [](const PyController& c, const py::dict&) { return std::make_shared<PyController>(c); },
+          "__deepcopy__", [](const PyController& c, const py::dict&) { return c.clone(); },
           py::arg("memo"));
 }
 

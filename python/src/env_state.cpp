@@ -97,55 +97,66 @@ EpisodeMetrics get_metrics(Reader& r) {
 }  // namespace
 
 EnvState Env::save_state() const {
-  EnvState s{world_.save_state(), judge_};
-  s.frame = frame_;
+  EnvState s{episode_.save_state()};
   s.last_action = last_action_;
   s.metrics = metrics_;
-  s.start_pose = start_pose_;
-  s.last_x_m = last_x_m_;
   s.episode_seed = episode_seed_;
   s.started = started_;
   s.done = done_;
-  if (config_.controller) s.controller = std::make_shared<PyController>(*config_.controller);
+  if (const auto* a = dynamic_cast<const experiment::AdaptiveAgent*>(agent_.get())) {
+    s.adaptive_agent.emplace(std::make_shared<control::Controller>(a->controller()), 0);
+    s.adaptive_agent->copy_run_state(*a);
+  } else if (const auto* c = dynamic_cast<const experiment::CpgAgent*>(agent_.get())) {
+    s.cpg_agent = *c;
+  }
   return s;
 }
 
 void Env::restore_state(const EnvState& s) {
-  if (static_cast<bool>(s.controller) != static_cast<bool>(config_.controller)) {
+  auto* adaptive = dynamic_cast<experiment::AdaptiveAgent*>(agent_.get());
+  auto* cpg = dynamic_cast<experiment::CpgAgent*>(agent_.get());
+  if (s.adaptive_agent.has_value() != (adaptive != nullptr) ||
+      s.cpg_agent.has_value() != (cpg != nullptr)) {
     throw InputError(
-        "Env.set_state: the state is of an Env with a controller and this Env has none, or the "
-        "other way round");
+        "Env.set_state: the state is of an Env with another built-in controller (None, \"cpg\" "
+        "or an adaptive one) than this Env's");
   }
-  world_.restore_state(s.world);
-  judge_ = s.judge;
-  frame_ = s.frame;
+  episode_.restore_state(s.episode);  // refuses a state of another scene, before any change
+  if (adaptive != nullptr) {
+    adaptive->controller() = s.adaptive_agent->controller();
+    adaptive->copy_run_state(*s.adaptive_agent);
+  }
+  if (cpg != nullptr) *cpg = *s.cpg_agent;
   last_action_ = s.last_action;
   metrics_ = s.metrics;
-  start_pose_ = s.start_pose;
-  last_x_m_ = s.last_x_m;
   episode_seed_ = s.episode_seed;
   started_ = s.started;
   done_ = s.done;
-  if (s.controller) *config_.controller = *s.controller;
   if (renderer_) renderer_stale_ = true;
 }
 
 std::string env_state_to_bytes(const Env& env, const EnvState& s) {
-  if (s.controller) {
+  if (s.has_agent()) {
     throw InputError(
         "Env: an Env with a built-in controller cannot be pickled (the controller's episode "
         "state has no serial form); use copy.deepcopy or get_state()/set_state() in one "
         "process, or pickle an Env(controller=None)");
   }
+  const experiment::EpisodeState& e = s.episode;
   Bytes b;
   for (const char c : kMagic) b.put(c);
   b.put(kEnvStateVersion);
-  b.put_text(sim::world_state_to_bytes(env.world(), s.world));
-  b.put(s.frame);
+  b.put_text(sim::world_state_to_bytes(env.world(), e.world));
+  b.put(e.frame);
+  b.put(e.last);
+  b.put(e.steps);
+  b.put(e.meter.has_value());
+  if (e.meter) {
+    b.put(e.meter->metrics());
+    b.put(e.meter->yaw_start_rad());
+  }
   b.put(s.last_action);
   put_metrics(b, s.metrics);
-  b.put(s.start_pose);
-  b.put(s.last_x_m);
   b.put(s.episode_seed);
   b.put(s.started);
   b.put(s.done);
@@ -162,15 +173,27 @@ EnvState env_state_from_bytes(const Env& env, const std::string& bytes) {
     throw InputError("Env.set_state: Env state format version " + std::to_string(version) +
                      " (this build reads " + std::to_string(kEnvStateVersion) + ")");
   }
-  const auto world = sim::world_state_from_bytes(env.world(), r.get_text());
   // A running episode has a fresh judge (the first flip or arrival ends it); an ended one
-  // refuses steps, so its judge is never asked again (metrics keep the verdict).
-  EnvState s{world, sim::SuccessJudge(env.config().world.terrain.kind, env.world().layout())};
-  s.frame = r.get<SensorFrame>();
+  // refuses steps, so its judge is never asked again (metrics keep the verdict). An Env
+  // without a built-in controller (the only one pickled) records no contact agreement.
+  experiment::EpisodeState e{
+      sim::world_state_from_bytes(env.world(), r.get_text()),
+      sim::SuccessJudge(env.config().world.terrain.kind, env.world().layout()),
+      experiment::ContactAgreementMeter(Env::kContactThreshold),
+      std::nullopt,
+      SensorFrame{},
+      experiment::EpisodeStep{},
+      0};
+  e.frame = r.get<SensorFrame>();
+  e.last = r.get<experiment::EpisodeStep>();
+  e.steps = r.get<long>();
+  if (r.get<bool>()) {
+    const auto so_far = r.get<experiment::WalkMetrics>();
+    e.meter.emplace(env.world(), so_far, r.get<double>());
+  }
+  EnvState s{std::move(e)};
   s.last_action = r.get<MotorCommand>();
   s.metrics = get_metrics(r);
-  s.start_pose = r.get<sim::BodyPose>();
-  s.last_x_m = r.get<double>();
   s.episode_seed = r.get<std::uint64_t>();
   s.started = r.get<bool>();
   s.done = r.get<bool>();

@@ -1,37 +1,41 @@
 #pragma once
 /// @file env_state.hpp
-/// A saved neurohex.Env: the world (sim/world_state.hpp), the episode's bookkeeping (metrics,
-/// judge, last frame and action, start pose, seed) and a copy of the built-in controller.
+/// A saved neurohex.Env: the episode (experiment::EpisodeState: the world, the success judge,
+/// the meters, the last frame and step), the Env's own bookkeeping (metrics, last action,
+/// seed) and the built-in controller's state (a copy of the controller).
 /// Restoring it makes the next steps bit-identical to those after the save.
 ///
 /// env_state_to_bytes/from_bytes serialise it for pickle, without the controller (a
 /// controller's episode state has no serial form): an Env with a controller is refused there.
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 
 #include "env.hpp"
-#include "neurohex/sim/world_state.hpp"
+#include "neurohex/experiment/adaptive_agent.hpp"
+#include "neurohex/experiment/cpg_agent.hpp"
+#include "neurohex/experiment/episode.hpp"
 
 namespace neurohex::python {
 
 /// Version of the Env state byte format (bump on any change).
-inline constexpr std::uint32_t kEnvStateVersion = 1;
+inline constexpr std::uint32_t kEnvStateVersion = 2;
 
 struct EnvState {
-  EnvState(sim::WorldState w, sim::SuccessJudge j) : world(std::move(w)), judge(std::move(j)) {}
+  explicit EnvState(experiment::EpisodeState e) : episode(std::move(e)) {}
 
-  sim::WorldState world;
-  sim::SuccessJudge judge;
-  SensorFrame frame;
+  experiment::EpisodeState episode;  ///< world, judge, meters, frame, last step, step count
   MotorCommand last_action;
   EpisodeMetrics metrics;
-  sim::BodyPose start_pose;
-  double last_x_m = 0.0;
   std::uint64_t episode_seed = 0;
   bool started = false;
   bool done = false;
-  std::shared_ptr<PyController> controller;  ///< a copy; null when the Env has none
+  /// The built-in controller's state, when the Env has one: the pure CPG, or the adaptive
+  /// agent's statistics with a copy of its controller (not the Env's own).
+  std::optional<experiment::CpgAgent> cpg_agent;
+  std::optional<experiment::AdaptiveAgent> adaptive_agent;
+  bool has_agent() const { return cpg_agent.has_value() || adaptive_agent.has_value(); }
 };
 
 std::string env_state_to_bytes(const Env& env, const EnvState& state);

@@ -16,6 +16,12 @@ MetricsMeter::MetricsMeter(const sim::World& world) {
   gravity_ = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
 }
 
+MetricsMeter::MetricsMeter(const sim::World& world, const WalkMetrics& so_far, double yaw_start_rad)
+    : MetricsMeter(world) {
+  metrics_ = so_far;
+  yaw_start_rad_ = yaw_start_rad;
+}
+
 void MetricsMeter::observe(const sim::World& world) {
   const sim::BodyPose pose = world.body_pose();
   WalkMetrics& m = metrics_;

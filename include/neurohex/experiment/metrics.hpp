@@ -32,9 +32,13 @@ class MetricsMeter {
  public:
   /// Starts at the state right after World::reset.
   explicit MetricsMeter(const sim::World& world);
+  /// Resumes a run measured so far (`so_far`, with the yaw at its start): what a saved
+  /// episode's meter is rebuilt from.
+  MetricsMeter(const sim::World& world, const WalkMetrics& so_far, double yaw_start_rad);
   /// Call after every World::step.
   void observe(const sim::World& world);
   const WalkMetrics& metrics() const { return metrics_; }
+  double yaw_start_rad() const { return yaw_start_rad_; }
 
  private:
   WalkMetrics metrics_;
