@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "neurohex/control/controller.hpp"
 
@@ -27,6 +28,9 @@ class PyController {
                std::optional<bool> adaptation, std::optional<bool> learning);
   /// An existing controller's parameters with adaptation switched on or off (Env modes).
   PyController(const control::ControllerParams& params, cpg::Gait gait, std::uint64_t seed);
+  /// Drives `controller` (not copied).
+  explicit PyController(std::shared_ptr<control::Controller> controller)
+      : controller_(std::move(controller)) {}
 
   MotorCommand step(const SensorFrame& frame) { return controller_->step(frame); }
   /// New episode, same learned weights (see the file comment).
@@ -39,6 +43,12 @@ class PyController {
 
   const control::Controller& controller() const { return *controller_; }
   control::Controller& controller() { return *controller_; }
+  /// A deep copy: its own control::Controller (every weight, reservoir state, CPG phase and
+  /// filter), so the copy and the original walk on independently. (The implicit copy shares
+  /// the controller.)
+  std::shared_ptr<PyController> clone() const {
+    return std::make_shared<PyController>(std::make_shared<control::Controller>(*controller_));
+  }
   /// The controller, shared with the Env that drives it.
   const std::shared_ptr<control::Controller>& shared() const { return controller_; }
 

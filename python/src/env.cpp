@@ -31,10 +31,12 @@ std::unique_ptr<experiment::Agent> make_agent(const EnvConfig& c) {
 
 }  // namespace
 
+const double Env::kContactThreshold = experiment::RunConfig{}.contact_threshold;
+
 Env::Env(EnvConfig config)
     : config_(std::move(config)),
       agent_(make_agent(config_)),
-      episode_(config_.world, agent_.get(), experiment::RunConfig{}.contact_threshold),
+      episode_(config_.world, agent_.get(), kContactThreshold),
       episode_seed_(config_.seed) {
   config_.camera.validate("Env.camera", episode_.world().model()->nbody);
 }

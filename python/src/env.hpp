@@ -70,8 +70,13 @@ struct EnvConfig {
   render::CameraParams camera;
 };
 
+struct EnvState;
+
 class Env {
  public:
+  /// Threshold of the contact agreement the episode records (the CLI's, RunConfig).
+  static const double kContactThreshold;
+
   explicit Env(EnvConfig config);
 
   /// Starts an episode from `seed`, or from the previous episode's seed + 1 (the first
@@ -94,6 +99,9 @@ class Env {
   /// Wall time spent inside World::step since construction (s): what the overhead
   /// measurement subtracts from the time of a whole Env.step (docs/python.md).
   double world_step_seconds() const { return episode_.world_step_seconds(); }
+  /// Save and restore (env_state.hpp, env_state.cpp).
+  EnvState save_state() const;
+  void restore_state(const EnvState& state);
 
  private:
   void observe();

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "neurohex/core/units.hpp"
 #include "neurohex/experiment/signals.hpp"
@@ -50,6 +51,12 @@ void AdaptiveAgent::reset(std::uint64_t) {
   was_elevating_ = {};
   bj_max_deg_ = kNoBjMaxDeg;
   bj_min_deg_ = kNoBjMinDeg;
+}
+
+void AdaptiveAgent::copy_run_state(const AdaptiveAgent& other) {
+  std::shared_ptr<control::Controller> own = controller_;
+  *this = other;
+  controller_ = std::move(own);
 }
 
 MotorCommand AdaptiveAgent::step(const SensorFrame& frame) {

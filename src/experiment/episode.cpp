@@ -62,6 +62,20 @@ const EpisodeStep& Episode::step(const MotorCommand* action) {
   return last_;
 }
 
+EpisodeState Episode::save_state() const {
+  return EpisodeState{world_.save_state(), judge_, agreement_, meter_, frame_, last_, steps_};
+}
+
+void Episode::restore_state(const EpisodeState& state) {
+  world_.restore_state(state.world);
+  judge_ = state.judge;
+  agreement_ = state.agreement;
+  meter_ = state.meter;
+  frame_ = state.frame;
+  last_ = state.last;
+  steps_ = state.steps;
+}
+
 ContactAgreement Episode::agreement(int max_lag, long skip) const {
   return agreement_.result(max_lag, skip);
 }

@@ -9,5 +9,7 @@ add_library(neurohex_sim
   faults.cpp
   changes.cpp
   success.cpp
-  course.cpp)
+  course.cpp
+  scene_export.cpp
+  world_state.cpp)
 target_link_libraries(neurohex_sim PUBLIC neurohex_core mujoco::mujoco)

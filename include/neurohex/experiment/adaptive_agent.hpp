@@ -47,6 +47,9 @@ class AdaptiveAgent final : public Agent {
   const control::Controller& controller() const { return *controller_; }
   control::Controller& controller() { return *controller_; }
   const std::shared_ptr<control::Controller>& shared_controller() const { return controller_; }
+  /// Takes `other`'s run statistics and step count (not its controller: this agent keeps
+  /// driving its own), for restoring a saved episode.
+  void copy_run_state(const AdaptiveAgent& other);
 
  private:
   nlohmann::json faults_json() const;

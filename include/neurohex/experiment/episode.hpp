@@ -27,6 +27,7 @@
 #include "neurohex/experiment/metrics.hpp"
 #include "neurohex/sim/success.hpp"
 #include "neurohex/sim/world.hpp"
+#include "neurohex/sim/world_state.hpp"
 
 namespace neurohex::experiment {
 
@@ -36,6 +37,18 @@ struct EpisodeStep {
   AgentReport report;    ///< the agent's report (has_stance false when the caller acted)
   sim::BodyPose pose;    ///< the rear segment after the step
   double reward = 0.0;   ///< forward progress of the rear segment's CoM along x in the step (m)
+};
+
+/// Everything of an Episode that changes while it runs, but the agent's own state (its owner
+/// saves that): restoring it makes the next steps bit-identical to those after the save.
+struct EpisodeState {
+  sim::WorldState world;
+  sim::SuccessJudge judge;
+  ContactAgreementMeter agreement;
+  std::optional<MetricsMeter> meter;  ///< empty before the first reset()
+  SensorFrame frame;
+  EpisodeStep last;
+  long steps = 0;
 };
 
 class Episode {
@@ -64,6 +77,11 @@ class Episode {
   bool started() const { return meter_.has_value(); }
   /// Wall time spent inside World::step since construction (s).
   double world_step_seconds() const { return world_step_s_; }
+
+  /// Save and restore (the agent excluded). restore_state throws InputError for a state of
+  /// another scene (World::restore_state).
+  EpisodeState save_state() const;
+  void restore_state(const EpisodeState& state);
 
   sim::World& world() { return world_; }
   const sim::World& world() const { return world_; }

@@ -124,6 +124,8 @@ struct BodyPose {
   double up_z = 1.0;              ///< world-z component of the body's up axis (flipped < 0.5)
 };
 
+struct WorldState;
+
 /// The MuJoCo world: robot + terrain + sensor model + stability watch.
 class World {
  public:
@@ -177,6 +179,9 @@ class World {
   const std::string& failure() const { return failure_; }
   /// The changes of this world (changes.hpp) and which are in force.
   const ChangeSet& changes() const { return changes_; }
+  /// Save and restore (world_state.hpp, world_state.cpp).
+  WorldState save_state() const;
+  void restore_state(const WorldState& state);
 
  private:
   void place_robot(std::uint64_t seed);
