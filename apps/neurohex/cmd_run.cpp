@@ -119,6 +119,10 @@ experiment::RunConfig build_config(const RunOptionsCli& o) {
   experiment::RunConfig c;
   if (!o.config.empty()) experiment::load_run_config(o.config, c);
   if (!o.scenario.empty()) c.scenario = sim::parse_terrain(o.scenario);
+  if (!o.course.empty()) {
+    c.world.terrain.course = o.course;
+    validate_terrain(c, "--course: run");
+  }
   validate_terrain(c, o.config.empty() ? "run" : o.config);
   if (!o.gait.empty()) c.gait = o.gait;
   if (o.steps) c.steps = *o.steps;
@@ -129,7 +133,6 @@ experiment::RunConfig build_config(const RunOptionsCli& o) {
   c.world.changes.insert(c.world.changes.end(), o.changes.begin(), o.changes.end());
   apply_ablation_options(o, c);
   apply_terrain_options(o, c);
-  if (!o.course.empty()) c.world.terrain.course = o.course;
   c.validate(o.config.empty() ? "run" : o.config);
   return c;
 }

@@ -349,11 +349,11 @@ void bind_reservoir(py::module_& m) {
       [](const py::handle& p, const py::handle& t) {
         const auto pm = to_matrix(p, 1, "nrmse: prediction");
         const auto tm = to_matrix(t, 1, "nrmse: target");
-        for (const auto* m : {&pm, &tm}) {
-          for (const double v : m->values) {
+        for (const auto* mat : {&pm, &tm}) {
+          for (const double v : mat->values) {
             if (!std::isfinite(v)) {
               throw InputError(fmt::format("nrmse: the {} holds {}; both must be finite",
-                                           m == &pm ? "prediction" : "target", v));
+                                           mat == &pm ? "prediction" : "target", v));
             }
           }
         }
