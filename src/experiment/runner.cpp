@@ -9,9 +9,9 @@
 #include "neurohex/core/atomic_file.hpp"
 #include "neurohex/core/error.hpp"
 #include "neurohex/experiment/adaptive_agent.hpp"
-#include "neurohex/experiment/episode.hpp"
 #include "neurohex/experiment/course.hpp"
 #include "neurohex/experiment/course_agents.hpp"
+#include "neurohex/experiment/episode.hpp"
 #include "neurohex/experiment/progress.hpp"
 #include "neurohex/experiment/series_log.hpp"
 

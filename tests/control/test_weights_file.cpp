@@ -73,7 +73,7 @@ TEST_F(WeightsFile, SingleReservoirModelIsNamedAsSuch) {
 TEST_F(WeightsFile, MissingLegAndWrongShapeAreReported) {
   auto missing = text;
   missing.replace(missing.find("\"L3\""), 4, "\"X9\"");
-  EXPECT_NE(error_of(missing).find("missing leg 'L3'"), std::string::npos);
+  EXPECT_NE(error_of(missing).find("unknown leg 'X9'"), std::string::npos);
   ControllerParams bigger;
   bigger.forward_model.esn.reservoir.size = 40;
   Controller other(bigger, cpg::Gait::Wave, 11);

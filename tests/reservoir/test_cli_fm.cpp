@@ -118,7 +118,7 @@ TEST_F(FmCli, BadOptionsAndConfigValues) {
       {"reservoir: {spectral_radius: 0}", "(0, "}, {"reservoir: {spectral_radius: -1}", "(0, "},
       {"reservoir: {leak: 0}", "(0, 1]"},          {"reservoir: {leak: 1.2}", "(0, 1]"},
       {"reservoir: {density: 0}", "(0, 1]"},       {"reservoir: {density: 1.5}", "(0, 1]"},
-      {"rls: {forgetting: 0}", "(0, 1]"},          {"rls: {forgetting: 1.1}", "(0, 1]"},
+      {"rls: {forgetting: 0}", "[0.5, 1]"},        {"rls: {forgetting: 1.1}", "[0.5, 1]"},
   };
   for (const auto& [yaml, range] : cases) {
     const std::string key =

@@ -46,7 +46,7 @@ TEST(EsnParams, OutOfRangeValuesNameKeyAndRange) {
       {[](EsnParams& p) { p.reservoir.density = 0.0; }, "density", "(0, 1]"},
       {[](EsnParams& p) { p.reservoir.density = 2.0; }, "density", "(0, 1]"},
       {[](EsnParams& p) { p.rls.forgetting = 0.0; }, "forgetting", "[0.5, 1]"},
-      {[](EsnParams& p) { p.rls.forgetting = 1.01; }, "forgetting", "(0, 1]"},
+      {[](EsnParams& p) { p.rls.forgetting = 1.01; }, "forgetting", "[0.5, 1]"},
   };
   for (const auto& c : cases) {
     EsnParams p;
