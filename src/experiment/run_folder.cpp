@@ -10,6 +10,7 @@
 #include "neurohex/control/ablation.hpp"
 #include "neurohex/core/atomic_file.hpp"
 #include "neurohex/core/error.hpp"
+#include "neurohex/core/folder_lock.hpp"
 
 namespace neurohex::experiment {
 namespace {
@@ -113,6 +114,8 @@ RunFolder::RunFolder(fs::path dir, const RunConfig& config, bool overwrite, std:
 RunFolder::~RunFolder() {
   if (keep_ || first_created_.empty()) return;
   std::error_code ec;
+  // A folder this run created holds at most the lock file of the run that failed in it.
+  fs::remove(dir_ / kFolderLockName, ec);
   for (fs::path p = dir_; !p.empty(); p = p.parent_path()) {
     if (!fs::is_empty(p, ec) || ec) return;
     fs::remove(p, ec);

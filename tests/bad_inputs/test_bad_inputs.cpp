@@ -256,7 +256,7 @@ TEST(Catalogue, bad_inputs_cover_every_command) {
 TEST(Hardening, WriteErrorOnStdoutExitsWithOne) {
   const fs::path scratch = scratch_dir("bad_inputs", true);
   for (const std::string args :
-       {"gait --gait wave --steps 20 --json", "run --no-adaptation --steps 2 --json --out out"}) {
+       {"gait --gait wave --steps 2000 --json", "run --no-adaptation --steps 2 --json --out out"}) {
     // /dev/full is only written to (every write fails with ENOSPC), never replaced
     run_in(scratch, args + " >/dev/full 2>err.txt; echo $? >code.txt; true", scratch / "c");
     EXPECT_EQ(slurp(scratch / "code.txt"), "1\n") << args;

@@ -328,8 +328,9 @@ void expect_one_complete_run(const fs::path& run) {
 }
 
 std::vector<std::string> run_args(const fs::path& out, int seed) {
-  return {"run",    "--scenario",         "flat",  "--no-adaptation", "--steps", kRunSteps,
-          "--seed", std::to_string(seed), "--out", out.string()};
+  // --overwrite: the same folder takes runs of several seeds in turn.
+  return {"run",    "--scenario",         "flat",  "--no-adaptation", "--steps",    kRunSteps,
+          "--seed", std::to_string(seed), "--out", out.string(),      "--overwrite"};
 }
 
 TEST_F(CrashSafety, KilledRunNeverLeavesAPartialOrMixedSummary) {
