@@ -36,7 +36,7 @@ using reservoir::EsnParams;
 struct EvalOptions {
   std::string input;
   std::string target;
-  double train_fraction = 0.8;
+  double train_fraction = reservoir::kDefaultTrainFraction;
   int seeds = 1;
   long long seed = 1;
   std::string config;

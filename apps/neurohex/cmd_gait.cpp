@@ -23,7 +23,7 @@ constexpr long long kMaxGaitSteps = 1'000'000;
 struct GaitOptions {
   std::string gait;
   std::optional<double> mi;
-  long long steps = 2000;
+  long long steps = cpg::kDefaultGaitSteps;
   std::string csv;
   std::string config;
   bool json = false;

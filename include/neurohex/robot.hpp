@@ -20,6 +20,10 @@
 #include <string>
 #include <string_view>
 
+#include "neurohex/core/fields.hpp"
+
+#include "neurohex/core/fields.hpp"
+
 namespace neurohex {
 
 /// Legs in the project's canonical order: right front, middle, hind, then left.
@@ -71,6 +75,25 @@ std::string_view leg_joint_name(LegJoint joint);
 std::string joint_name(int index);
 /// The inverse of leg_name; returns false for an unknown name.
 bool parse_leg(std::string_view name, Leg& leg);
+
+/// The robot's joint limits in degrees, {min, max}: the simulated robot's joints have these
+/// ranges (`world.robot.joint_limits`) and the controller clips its targets to them
+/// (`agent.cpg.joints.limits`). One type, one shape, for both (docs/model.md, the robot).
+struct JointLimits {
+  std::array<double, 2> tc_deg{-70.0, 70.0};         ///< front and hind TC
+  std::array<double, 2> tc_middle_deg{-60.0, 60.0};  ///< middle TC
+  std::array<double, 2> ctr_deg{-75.0, 75.0};
+  std::array<double, 2> fti_deg{-130.0, -20.0};
+  std::array<double, 2> bj_deg{-45.0, 45.0};
+
+  /// The range of joint `index` (a leg joint, or kBackboneJoint).
+  const std::array<double, 2>& of_joint(int index) const;
+  /// Throws InputError naming `where` and the key: each range within its joint's mechanical
+  /// bound (TC, CTr, BJ ±90°, FTi ±180°) and at least 0.1° wide.
+  void validate(std::string_view where) const;
+
+  NEUROHEX_FIELDS(tc_deg, tc_middle_deg, ctr_deg, fti_deg, bj_deg)
+};
 
 /// What the controller reads each control step.
 struct SensorFrame {

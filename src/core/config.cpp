@@ -24,6 +24,13 @@ void Reader::finish() const {
   for (const auto& item : node_) {
     const auto key = mapping_key(item.first, where_);
     if (std::find(known_.begin(), known_.end(), key) == known_.end()) {
+      for (const auto& old : retired_) {
+        if (old.key == key) {
+          throw InputError(
+              fmt::format("{}: '{}' is a key of an earlier version; it was replaced by {}", where_,
+                          key, old.replacement));
+        }
+      }
       throw InputError(
           fmt::format("{}: unknown key '{}'; valid keys: {}", where_, key, join_names(known_)));
     }

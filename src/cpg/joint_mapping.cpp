@@ -59,11 +59,7 @@ void JointMapParams::validate(std::string_view where) const {
     require_in(fmt::format("{}.posture", w), fmt::format("fti_offset_deg[{}]", i),
                posture.fti_offset_deg[i], -kHuge, kHuge);
   }
-  require_interval(fmt::format("{}.limits", w), "tc_deg", limits.tc_deg);
-  require_interval(fmt::format("{}.limits", w), "tc_middle_deg", limits.tc_middle_deg);
-  require_interval(fmt::format("{}.limits", w), "ctr_deg", limits.ctr_deg);
-  require_interval(fmt::format("{}.limits", w), "fti_deg", limits.fti_deg);
-  require_interval(fmt::format("{}.limits", w), "bj_deg", limits.bj_deg);
+  limits.validate(fmt::format("{}.limits", w));
   require_interval(w, "tc_network", tc_network);
   require_interval(w, "ctr_network", ctr_network);
   require_interval(w, "fti_network", fti_network);
@@ -105,17 +101,16 @@ void map_leg(const JointMapParams& p, Leg leg, const LegSignals& s, const LegOff
   const int ctr = joint_index(leg, LegJoint::CTr);
   const int fti = joint_index(leg, LegJoint::FTi);
   auto& t = out.target_rad;
-  const auto& tc_limits = is_middle(leg) ? p.limits.tc_middle_deg : p.limits.tc_deg;
   t[tc] = offsets.hold_tc
               ? previous.target_rad[tc]
               : map_joint(s.tc, p.tc_network, r.tc_deg, kNoPosture, offsets, LegJoint::TC);
-  t[tc] = clip_deg(t[tc], tc_limits);
+  t[tc] = clip_deg(t[tc], p.limits.of_joint(tc));
   t[ctr] = clip_deg(map_joint(ctr_signal, p.ctr_network, r.ctr_deg, p.posture.ctr_offset_deg,
                               offsets, LegJoint::CTr),
-                    p.limits.ctr_deg);
+                    p.limits.of_joint(ctr));
   t[fti] = clip_deg(map_joint(fti_signal, p.fti_network, r.fti_deg, p.posture.fti_offset_deg,
                               offsets, LegJoint::FTi),
-                    p.limits.fti_deg);
+                    p.limits.of_joint(fti));
 }
 
 }  // namespace

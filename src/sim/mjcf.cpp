@@ -14,26 +14,11 @@ constexpr int kMaxContacts = 200;     // MuJoCo 2.2 preallocation (a full buffer
 constexpr int kMaxConstraints = 800;  // 4 pyramid rows per contact; load time grows with it
 constexpr const char* kRobotCollision = "contype=\"2\" conaffinity=\"1\"";
 
-// Joint range of joint index i in radians.
-RangeDeg joint_range_deg(const RobotParams& p, int index) {
-  if (index == kBackboneJoint) return p.bj_range;
-  const auto leg = static_cast<Leg>(index / kJointsPerLeg);
-  switch (static_cast<LegJoint>(index % kJointsPerLeg)) {
-    case LegJoint::TC:
-      return is_middle(leg) ? p.tc_range_middle : p.tc_range;
-    case LegJoint::CTr:
-      return p.ctr_range;
-    case LegJoint::FTi:
-      return p.fti_range;
-  }
-  return {};
-}
-
 std::string joint_xml(const RobotParams& p, int index, std::string_view axis) {
-  const RangeDeg r = joint_range_deg(p, index);
+  const auto& r = p.joint_limits.of_joint(index);
   return fmt::format(
       "<joint name=\"{}\" type=\"hinge\" axis=\"{}\" limited=\"true\" range=\"{:.10f} {:.10f}\"/>",
-      mj_joint_name(index), axis, deg_to_rad(r.lo), deg_to_rad(r.hi));
+      mj_joint_name(index), axis, deg_to_rad(r[0]), deg_to_rad(r[1]));
 }
 
 std::string capsule(double length, double radius, double mass, std::string_view rgba) {
@@ -133,11 +118,11 @@ std::string robot_actuators_mjcf(const RobotParams& p, const SensorParams& /*s*/
     const bool bj = i == kBackboneJoint;
     const double kp = bj ? p.bj_kp_nm_per_rad : p.leg_kp_nm_per_rad;
     const double tau = bj ? p.bj_torque_limit_nm : p.leg_torque_limit_nm;
-    const RangeDeg r = joint_range_deg(p, i);
+    const auto& r = p.joint_limits.of_joint(i);
     x += fmt::format(
         "  <position name=\"{0}\" joint=\"{0}\" kp=\"{1:.6f}\" forcelimited=\"true\" "
         "forcerange=\"{2:.6f} {3:.6f}\" ctrllimited=\"true\" ctrlrange=\"{4:.10f} {5:.10f}\"/>\n",
-        mj_joint_name(i), kp, -tau, tau, deg_to_rad(r.lo), deg_to_rad(r.hi));
+        mj_joint_name(i), kp, -tau, tau, deg_to_rad(r[0]), deg_to_rad(r[1]));
   }
   x += "</actuator>\n<sensor>\n";
   for (const Leg leg : kAllLegs) {

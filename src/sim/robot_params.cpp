@@ -1,5 +1,6 @@
 #include "neurohex/sim/robot_params.hpp"
 
+#include <array>
 #include <string>
 
 #include "neurohex/core/validate.hpp"
@@ -12,22 +13,27 @@ constexpr double kMaxLengthM = 1.0;  // sanity bound on any dimension
 constexpr double kMaxMassKg = 10.0;  // sanity bound on any part's mass
 // Lower bounds that keep the generated model inside what MuJoCo's compiler accepts (below them
 // it refuses a body as "mass is too small", a geom of zero size, or an actuator or joint range
-// of zero width, with text about the generated MJCF instead of the key): 1 mm, 1 g, 1 mN·m and
-// a 0.1° joint range are far outside any robot these params describe (AMOS-II: 4.2 kg, cm
-// segments, 1.6 N·m servos, ranges of tens of degrees).
+// of zero width, with text about the generated MJCF instead of the key): 1 mm, 1 g and 1 mN·m
+// are far outside any robot these params describe (AMOS-II: 4.2 kg, cm segments, 1.6 N·m
+// servos). The joint ranges' bounds are JointLimits' (robot.hpp).
 constexpr double kMinLengthM = 1e-3;
 constexpr double kMinMassKg = 1e-3;
 constexpr double kMinTorqueNm = 1e-3;
-constexpr double kMinRangeWidthDeg = 0.1;
 constexpr int kMaxSubsteps = 1000;
 constexpr int kSegmentsPerLeg = 4;  // shoulder, coxa, femur, tibia
 
-void require_range(std::string_view where, const std::string& key, const RangeDeg& r, double lo,
-                   double hi) {
-  require_in(where, key + ".lo_deg", r.lo, lo, hi);
-  require_in(where, key + ".hi_deg", r.hi, r.lo + kMinRangeWidthDeg, hi);
-}
+constexpr std::array<RetiredKey, 5> kRetiredKeys = {{
+    {"tc_range", "joint_limits.tc_deg: [min, max] (degrees)"},
+    {"tc_range_middle", "joint_limits.tc_middle_deg: [min, max] (degrees)"},
+    {"ctr_range", "joint_limits.ctr_deg: [min, max] (degrees)"},
+    {"fti_range", "joint_limits.fti_deg: [min, max] (degrees)"},
+    {"bj_range", "joint_limits.bj_deg: [min, max] (degrees)"},
+}};
 }  // namespace
+
+std::span<const RetiredKey> RobotParams::retired_keys() {
+  return kRetiredKeys;
+}
 
 double RobotParams::timestep_s() const {
   return kControlStepS / substeps;
@@ -66,12 +72,8 @@ void RobotParams::validate(std::string_view where) const {
                                    {"foot_mass_kg", foot_mass_kg}}) {
     require_in(where, key, value, kMinMassKg, kMaxMassKg);
   }
-  require_range(where, "bj_range", bj_range, -90.0, 90.0);
-  require_in(where, "bj_normal_deg", bj_normal_deg, bj_range.lo, bj_range.hi);
-  require_range(where, "tc_range", tc_range, -90.0, 90.0);
-  require_range(where, "tc_range_middle", tc_range_middle, -90.0, 90.0);
-  require_range(where, "ctr_range", ctr_range, -90.0, 90.0);
-  require_range(where, "fti_range", fti_range, -180.0, 180.0);
+  joint_limits.validate(std::string(where) + ".joint_limits");
+  require_in(where, "bj_normal_deg", bj_normal_deg, joint_limits.bj_deg[0], joint_limits.bj_deg[1]);
   require_in(where, "leg_torque_limit_nm", leg_torque_limit_nm, kMinTorqueNm,
              kSpecLegTorqueLimitNm);
   require_in(where, "bj_torque_limit_nm", bj_torque_limit_nm, kMinTorqueNm, kSpecBjTorqueLimitNm);

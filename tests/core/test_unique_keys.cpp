@@ -8,17 +8,13 @@
 #include "neurohex/core/config.hpp"
 #include "neurohex/core/error.hpp"
 #include "neurohex/core/yaml_keys.hpp"
+#include "../support/input_error.hpp"
 
 namespace neurohex {
 namespace {
 
 std::string message_of(const std::string& text) {
-  try {
-    parse_yaml(text, "c.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(accepted)";
+  return test::input_error_of([&] { parse_yaml(text, "c.yaml"); }, "(accepted)");
 }
 
 TEST(UniqueKeys, DuplicateKeysAreRefusedWithTheirLines) {

@@ -10,6 +10,7 @@
 #include "neurohex/core/atomic_file.hpp"
 #include "neurohex/core/error.hpp"
 #include "neurohex/core/series_io.hpp"
+#include "../support/input_error.hpp"
 
 namespace neurohex {
 namespace {
@@ -24,12 +25,7 @@ fs::path scratch(const std::string& name) {
 }
 
 std::string message_of(const fs::path& path) {
-  try {
-    write_file_atomically(path, "x");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(written)";
+  return test::input_error_of([&] { write_file_atomically(path, "x"); }, "(written)");
 }
 
 TEST(WriteTargets, FifoIsRefusedAndStaysAFifo) {

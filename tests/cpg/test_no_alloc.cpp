@@ -1,27 +1,8 @@
 // DESIGN.md: no heap allocation inside a control step. Counts global operator new calls.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "../support/allocation_counter.hpp"
 #include "neurohex/cpg/cpg.hpp"
-
-namespace {
-std::atomic<long long> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
 
 namespace neurohex::cpg {
 namespace {
@@ -34,12 +15,13 @@ TEST(NoAlloc, ControlStepDoesNotAllocate) {
   in.offsets[2].elevate = true;
   in.offsets[2].hold_tc = true;
   in.bj_command = -0.3;
-  const long long before = g_allocations.load();
-  for (int t = 0; t < 2000; ++t) {
-    in.yaw_rad = 0.001 * (t % 100);
-    cpg.step(in);
-  }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  const auto steps = [&] {
+    for (int t = 0; t < 2000; ++t) {
+      in.yaw_rad = 0.001 * (t % 100);
+      cpg.step(in);
+    }
+  };
+  EXPECT_EQ(test::allocations_during(steps), 0);
 }
 
 }  // namespace

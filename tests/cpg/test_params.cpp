@@ -3,6 +3,7 @@
 #include "neurohex/core/config.hpp"
 #include "neurohex/core/error.hpp"
 #include "neurohex/cpg/cpg.hpp"
+#include "../support/input_error.hpp"
 
 namespace neurohex::cpg {
 namespace {
@@ -25,12 +26,7 @@ TEST(CpgParams, DefaultsValidateAndRoundTripThroughYaml) {
 
 TEST(CpgParams, ValidateNamesTheBadKey) {
   auto message = [](const CpgParams& p) {
-    try {
-      p.validate("cpg");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return test::input_error_of([&] { p.validate("cpg"); }, "no error");
   };
   CpgParams p;
   p.legs.ctr_delay[3] = 500;

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "neurohex/core/error.hpp"
+#include "../support/input_error.hpp"
 
 namespace neurohex::reservoir {
 namespace {
@@ -45,12 +46,7 @@ TEST(ModelFile, SaveLoadContinuesBitIdentically) {
 }
 
 std::string load_error(const std::string& text) {
-  try {
-    model_from_json(text, "m.json");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test::input_error_of([&] { model_from_json(text, "m.json"); });
 }
 
 nlohmann::json good_document() {

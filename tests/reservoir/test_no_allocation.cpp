@@ -1,68 +1,33 @@
 // Shows that an online step (state update + IP + RLS) allocates nothing, by counting every
-// call of the global operator new while a flag is set.
+// call of the global operator new during the measured steps.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include <Eigen/Eigenvalues>
+#include <vector>
 
+#include "../support/allocation_counter.hpp"
 #include "neurohex/reservoir/esn.hpp"
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (g_counting) ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void* operator new[](std::size_t size) {
-  if (g_counting) ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
 
 namespace neurohex::reservoir {
 namespace {
 
-long allocations_in_steps(EsnParams p, int outputs, int steps) {
+long long allocations_in_steps(EsnParams p, int outputs, int steps) {
   Esn esn(p, 1, outputs, 3);
   esn.step(0.1);  // anything lazily initialised happens before counting
   esn.train(0, 0.0);
-  g_allocations = 0;
-  g_counting = true;
-  for (int t = 0; t < steps; ++t) {
-    esn.step(t % 60 < 10 ? 0.5 : -1.0);
-    const double y = esn.predict(t % outputs);
-    esn.train(t % outputs, y > 0 ? -1.0 : 0.5);
-  }
-  g_counting = false;
-  return g_allocations;
+  return test::allocations_during([&] {
+    for (int t = 0; t < steps; ++t) {
+      esn.step(t % 60 < 10 ? 0.5 : -1.0);
+      const double y = esn.predict(t % outputs);
+      esn.train(t % outputs, y > 0 ? -1.0 : 0.5);
+    }
+  });
 }
 
 TEST(NoAllocation, CounterSeesAllocations) {
-  g_allocations = 0;
-  g_counting = true;
-  auto* v = new std::vector<double>(10);
-  g_counting = false;
+  std::vector<double>* v = nullptr;
+  EXPECT_GE(test::allocations_during([&] { v = new std::vector<double>(10); }), 1);
   delete v;
-  EXPECT_GE(g_allocations.load(), 1);
 }
 
 TEST(NoAllocation, OnlineStepAtDefaultSizeAllocatesNothing) {
@@ -81,14 +46,13 @@ TEST(NoAllocation, AntiWindupGuardAllocatesNothing) {
   Esn esn(EsnParams{}, 1, 1, 5);
   esn.step(0.3);
   esn.train(0, 0.1);
-  g_allocations = 0;
-  g_counting = true;
-  for (int t = 0; t < 5000; ++t) {
-    esn.step(-1.0);
-    esn.train(0, -0.9);
-  }
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  const auto steps = [&] {
+    for (int t = 0; t < 5000; ++t) {
+      esn.step(-1.0);
+      esn.train(0, -0.9);
+    }
+  };
+  EXPECT_EQ(test::allocations_during(steps), 0);
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(esn.readout().covariance());
   EXPECT_LE(eig.eigenvalues().maxCoeff(), 2.0 * esn.readout().max_eigenvalue());
   EXPECT_GT(eig.eigenvalues().maxCoeff(), 0.5 * esn.readout().max_eigenvalue());  // it did act

@@ -6,17 +6,13 @@
 
 #include "neurohex/core/config.hpp"
 #include "neurohex/core/error.hpp"
+#include "../support/input_error.hpp"
 
 namespace neurohex::reservoir {
 namespace {
 
 std::string validation_error(const EsnParams& p) {
-  try {
-    p.validate("cfg.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test::input_error_of([&] { p.validate("cfg.yaml"); });
 }
 
 TEST(EsnParams, DefaultsAreTheSpecValuesAndValid) {

@@ -8,6 +8,7 @@
 
 #include "neurohex/core/error.hpp"
 #include "neurohex/sim/world.hpp"
+#include "../support/input_error.hpp"
 
 namespace neurohex::sim {
 namespace {
@@ -70,12 +71,7 @@ TEST(FaultInjector, StuckJointHoldsTheAngleItHadAtOnset) {
 
 TEST(FaultInjector, BadConfigsNameTheKey) {
   const auto message = [](const FaultParams& p) {
-    try {
-      p.validate("world.faults");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
+    return test::input_error_of([&] { p.validate("world.faults"); }, "accepted");
   };
   FaultParams p;
   p.foot.legs = {"R7"};

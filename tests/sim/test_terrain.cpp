@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "neurohex/sim/world.hpp"
+#include "../support/input_error.hpp"
 
 namespace neurohex::sim {
 namespace {
@@ -110,14 +111,7 @@ TEST(Terrain, UnevenPatchFollowsTheSeededFieldThenFlat) {
 }
 
 TEST(Terrain, BadSizesAreRefusedWithTheirName) {
-  auto message = [](TerrainParams t) {
-    try {
-      t.validate("terrain");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  auto message = [](TerrainParams t) { return test::input_error_of([&] { t.validate("terrain"); }); };
   TerrainParams t;
   t.gap_width_m = 1.5;
   EXPECT_NE(message(t).find("gap_width_m"), std::string::npos);

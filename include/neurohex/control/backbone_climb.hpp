@@ -20,6 +20,8 @@
 #include <string>
 #include <string_view>
 
+#include "neurohex/core/fields.hpp"
+
 namespace neurohex::control {
 
 /// The longest range delay the fixed-size buffer holds (control steps).
@@ -42,22 +44,9 @@ struct ClimbBackboneParams {
 
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("range_retention", range_retention);
-    v("range_gain_1", range_gain_1);
-    v("range_gain_2", range_gain_2);
-    v("range_delay_steps", range_delay_steps);
-    v("angle_retention", angle_retention);
-    v("threshold", threshold);
-    v("inhibition", inhibition);
-    v("bias", bias);
-    v("n4_retention", n4_retention);
-    v("n4_rate", n4_rate);
-    v("rest_command", rest_command);
-    v("bj_max", bj_max);
-    v("middle_push", middle_push);
-  }
+  NEUROHEX_FIELDS(range_retention, range_gain_1, range_gain_2, range_delay_steps, angle_retention,
+                  threshold, inhibition, bias, n4_retention, n4_rate, rest_command, bj_max,
+                  middle_push)
 };
 
 struct ClimbBackboneState {

@@ -17,6 +17,7 @@
 #include <string_view>
 
 #include "neurohex/control/error_integrator.hpp"
+#include "neurohex/core/fields.hpp"
 #include "neurohex/robot.hpp"
 
 namespace neurohex::control {
@@ -41,21 +42,9 @@ struct GapBackboneParams {
 
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("drive_cap", drive_cap);
-    v("trigger", trigger);
-    v("up_divisor", up_divisor);
-    v("down_command", down_command);
-    v("normal_command", normal_command);
-    v("up_steps", up_steps);
-    v("down_end_step", down_end_step);
-    v("sequence_steps", sequence_steps);
-    v("tc_shift_divisor", tc_shift_divisor);
-    v("tc_shift_gain", tc_shift_gain);
-    v("tc_shift_max", tc_shift_max);
-    v("fti_shift_divisor_deg", fti_shift_divisor_deg);
-  }
+  NEUROHEX_FIELDS(drive_cap, trigger, up_divisor, down_command, normal_command, up_steps,
+                  down_end_step, sequence_steps, tc_shift_divisor, tc_shift_gain, tc_shift_max,
+                  fti_shift_divisor_deg)
 };
 
 /// Phase of the gap sequence.

@@ -16,6 +16,8 @@
 #include <string_view>
 #include <utility>
 
+#include "neurohex/core/fields.hpp"
+
 namespace neurohex::control {
 
 /// Which errors feed the elevation accumulator E during swing.
@@ -40,17 +42,8 @@ struct ErrorIntegratorParams {
 
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("search_threshold", search_threshold);
-    v("drive_max", drive_max);
-    v("kp_base", kp_base);
-    v("ki_base", ki_base);
-    v("gain_mi_exponent", gain_mi_exponent);
-    v("elevation_threshold", elevation_threshold);
-    v("elevation_rule", elevation_rule);
-    v("warmup_steps", warmup_steps);
-  }
+  NEUROHEX_FIELDS(search_threshold, drive_max, kp_base, ki_base, gain_mi_exponent,
+                  elevation_threshold, elevation_rule, warmup_steps)
 };
 
 /// Memory of one leg's integrator. The public fields are also its outputs.

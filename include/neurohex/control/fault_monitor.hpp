@@ -23,6 +23,7 @@
 #include <string>
 #include <string_view>
 
+#include "neurohex/core/fields.hpp"
 #include "neurohex/robot.hpp"
 
 namespace neurohex::control {
@@ -68,15 +69,8 @@ struct FaultMonitorParams {
 
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("enabled", enabled);
-    v("stuck_steps", stuck_steps);
-    v("follow_window_steps", follow_window_steps);
-    v("follow_min_span_deg", follow_min_span_deg);
-    v("follow_ratio", follow_ratio);
-    v("follow_windows", follow_windows);
-  }
+  NEUROHEX_FIELDS(enabled, stuck_steps, follow_window_steps, follow_min_span_deg, follow_ratio,
+                  follow_windows)
 };
 
 class FaultMonitor {

@@ -8,6 +8,8 @@
 #include <string>
 #include <string_view>
 
+#include "neurohex/core/fields.hpp"
+
 namespace neurohex::control {
 
 /// Filter constants of model.md §3.5.
@@ -18,11 +20,7 @@ struct FootSignalParams {
   /// Throws InputError unless both retentions lie in [0, 1).
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("target_retention", target_retention);
-    v("error_retention", error_retention);
-  }
+  NEUROHEX_FIELDS(target_retention, error_retention)
 };
 
 /// Filter memory of one leg.

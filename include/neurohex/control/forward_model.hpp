@@ -17,6 +17,7 @@
 #include <utility>
 
 #include "neurohex/control/foot_signal.hpp"
+#include "neurohex/core/fields.hpp"
 #include "neurohex/reservoir/esn.hpp"
 #include "neurohex/reservoir/params.hpp"
 
@@ -40,10 +41,7 @@ struct TemplateParams {
 
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("lag_steps", lag_steps);
-  }
+  NEUROHEX_FIELDS(lag_steps)
 };
 
 /// The reservoir of the robot's forward models: model.md §3.1 except the leak λ = 0.3 (Eq. 1)

@@ -12,6 +12,7 @@
 #include <string_view>
 
 #include "neurohex/control/error_integrator.hpp"
+#include "neurohex/core/fields.hpp"
 #include "neurohex/robot.hpp"
 
 namespace neurohex::control {
@@ -31,19 +32,8 @@ struct ReflexParams {
 
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("drive_scale", drive_scale);
-    v("ctr_gain_deg", ctr_gain_deg);
-    v("fti_gain_deg", fti_gain_deg);
-    v("divisor_front_middle", divisor_front_middle);
-    v("divisor_hind", divisor_hind);
-    v("max_ctr_offset_deg", max_ctr_offset_deg);
-    v("max_fti_offset_deg", max_fti_offset_deg);
-    v("elevation_trigger", elevation_trigger);
-    v("searching", searching);
-    v("elevation", elevation);
-  }
+  NEUROHEX_FIELDS(drive_scale, ctr_gain_deg, fti_gain_deg, divisor_front_middle, divisor_hind,
+                  max_ctr_offset_deg, max_fti_offset_deg, elevation_trigger, searching, elevation)
 };
 
 /// What the reflexes ask of one leg this step.

@@ -2,7 +2,8 @@
 /// @file config.hpp
 /// Loading and saving parameter structs from YAML config files, with one rule for all layers.
 ///
-/// A Params struct opts in with a member template listing its fields once:
+/// A Params struct opts in with a member template listing its fields once, usually written with
+/// NEUROHEX_FIELDS (core/fields.hpp) when every key is its member's name:
 /// @code
 ///   struct Params {
 ///     int size = 30;
@@ -12,6 +13,7 @@
 ///       v("size", size); v("leak", leak); v("leak_convention", convention);
 ///     }
 ///   };
+///   struct Simple { int size = 30; double leak = 0.9; NEUROHEX_FIELDS(size, leak) };
 /// @endcode
 /// Supported field types: double, int, long long, bool, std::string, std::array<double, N>,
 /// std::vector<double>, and enums that provide `enum_names(E)` found by ADL, returning a
@@ -24,6 +26,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <array>
+#include <concepts>
 #include <set>
 #include <span>
 #include <string>
@@ -36,6 +39,14 @@
 
 namespace neurohex {
 
+/// A key a Params struct no longer has and what replaced it. A Params struct lists its own in
+/// `static std::span<const RetiredKey> retired_keys()`; loading a file that still has one fails
+/// with a message naming the replacement instead of a bare "unknown key".
+struct RetiredKey {
+  std::string_view key;
+  std::string_view replacement;
+};
+
 namespace config_detail {
 
 /// A visitor that accepts every field, used only to detect visit_fields.
@@ -47,6 +58,11 @@ struct ProbeVisitor {
 template <class T>
 concept HasFields = requires(T& t, ProbeVisitor& v) {
   t.visit_fields(v);
+};
+
+template <class T>
+concept HasRetiredKeys = requires {
+  { T::retired_keys() } -> std::convertible_to<std::span<const RetiredKey>>;
 };
 
 template <class E>
@@ -69,6 +85,14 @@ class Reader {
     read(child, key, field);
   }
 
+  /// Keys that get a "replaced by" message instead of "unknown key".
+  void retire(std::span<const RetiredKey> keys) { retired_ = keys; }
+
+  template <class T>
+  void retire_keys_of() {
+    if constexpr (HasRetiredKeys<T>) retire(T::retired_keys());
+  }
+
   void finish() const;
 
  private:
@@ -79,6 +103,7 @@ class Reader {
     } else if constexpr (HasFields<T>) {
       if (!child.IsMap()) fail(where_, key, "must be a mapping");
       Reader sub(child, where_ + "." + std::string(key));
+      sub.retire_keys_of<T>();
       field.visit_fields(sub);
       sub.finish();
     } else {
@@ -139,6 +164,7 @@ class Reader {
   YAML::Node node_;
   std::string where_;
   std::vector<std::string> known_;
+  std::span<const RetiredKey> retired_;
 };
 
 class Writer {
@@ -177,6 +203,7 @@ void load_params(const YAML::Node& node, const std::string& where, P& params) {
   if (!node) return;
   if (!node.IsMap()) throw InputError(where + ": must be a mapping of key: value");
   config_detail::Reader reader(node, where);
+  reader.retire_keys_of<P>();
   params.visit_fields(reader);
   reader.finish();
 }

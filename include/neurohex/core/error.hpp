@@ -7,6 +7,8 @@
 #include <string>
 #include <string_view>
 
+#include "neurohex/core/escape.hpp"
+
 namespace neurohex {
 
 inline constexpr int kExitOk = 0;
@@ -33,24 +35,7 @@ inline constexpr std::size_t kMaxQuotedChars = 60;
 /// `text` fit to quote in a message: every byte outside printable ASCII becomes \xNN and the
 /// text is cut after kMaxQuotedChars characters, so binary garbage never reaches the terminal.
 inline std::string printable(std::string_view text) {
-  constexpr unsigned char kFirstPrintable = 0x20;
-  constexpr unsigned char kDelete = 0x7f;
-  constexpr std::string_view kHex = "0123456789abcdef";
-  constexpr unsigned kNibbleBits = 4;
-  constexpr unsigned kNibbleMask = 0xf;
-  std::string out;
-  for (const char c : text) {
-    if (out.size() >= kMaxQuotedChars) return out + "…";
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte >= kFirstPrintable && byte < kDelete) {
-      out += c;
-    } else {
-      out += "\\x";
-      out += kHex[byte >> kNibbleBits];
-      out += kHex[byte & kNibbleMask];
-    }
-  }
-  return out;
+  return escaped(text, kMaxQuotedChars);
 }
 
 /// A library exception's text without its leading "[tag] " (nlohmann-json's

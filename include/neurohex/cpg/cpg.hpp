@@ -36,6 +36,7 @@
 #include <optional>
 #include <string_view>
 
+#include "neurohex/core/fields.hpp"
 #include "neurohex/cpg/gait.hpp"
 #include "neurohex/cpg/heading_keeper.hpp"
 #include "neurohex/cpg/joint_mapping.hpp"
@@ -66,18 +67,7 @@ struct CpgParams {
   /// Throws InputError naming `where` and the offending key.
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("oscillator", oscillator);
-    v("pcpg", pcpg);
-    v("psn", psn);
-    v("vrn", vrn);
-    v("premotor", premotor);
-    v("legs", legs);
-    v("joints", joints);
-    v("heading", heading);
-    v("mi_slew_per_step", mi_slew_per_step);
-  }
+  NEUROHEX_FIELDS(oscillator, pcpg, psn, vrn, premotor, legs, joints, heading, mi_slew_per_step)
 };
 
 /// What the layer reads each control step.

@@ -45,6 +45,10 @@ class GaitRecorder {
 /// Settling time used by `neurohex gait` and the tests [choose]: the longest delay line (82)
 /// plus two periods of the slowest preset-range gait (MI 0.02: 2 × 107) ≈ 300 steps.
 inline constexpr long long kDefaultSettleSteps = 300;
+/// Steps `neurohex gait` runs by default [choose]: 2000 steps (74 s) hold ≥ 20 periods of every
+/// preset gait (wave, the slowest, has 75-step periods; docs/cpg.md), enough for stable duty
+/// factors.
+inline constexpr long long kDefaultGaitSteps = 2000;
 
 /// Runs a fresh CPG (heading keeper input yaw = 0) at constant `mi` for settle + `steps` steps
 /// and measures the gait.

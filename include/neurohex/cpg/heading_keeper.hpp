@@ -14,6 +14,7 @@
 /// uses the preset whose MI is nearest the requested MI.
 #include <string_view>
 
+#include "neurohex/core/fields.hpp"
 #include "neurohex/core/units.hpp"
 #include "neurohex/cpg/gait.hpp"
 
@@ -36,11 +37,7 @@ struct HeadingGains {
 
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("gain", gain);
-    v("integral_gain", integral_gain);
-  }
+  NEUROHEX_FIELDS(gain, integral_gain)
 };
 
 /// The keeper of the CPG layer (the `heading` section of a config): on/off and the gains per
@@ -62,14 +59,7 @@ struct HeadingSchedule {
   /// The law for a CPG running at `mi`: the gains of the preset nearest to it.
   HeadingKeeperParams at_mi(double mi) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("enabled", enabled);
-    v("wave", wave);
-    v("tetrapod", tetrapod);
-    v("caterpillar", caterpillar);
-    v("tripod", tripod);
-  }
+  NEUROHEX_FIELDS(enabled, wave, tetrapod, caterpillar, tripod)
 };
 
 struct HeadingKeeperState {

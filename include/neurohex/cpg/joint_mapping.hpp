@@ -18,6 +18,7 @@
 #include <optional>
 #include <string_view>
 
+#include "neurohex/core/fields.hpp"
 #include "neurohex/cpg/leg_coordination.hpp"
 #include "neurohex/robot.hpp"
 
@@ -29,12 +30,7 @@ struct LegRanges {
   std::array<double, 2> ctr_deg{45.0, 75.0};
   std::array<double, 2> fti_deg{-130.0, -120.0};
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("tc_deg", tc_deg);
-    v("ctr_deg", ctr_deg);
-    v("fti_deg", fti_deg);
-  }
+  NEUROHEX_FIELDS(tc_deg, ctr_deg, fti_deg)
 };
 
 /// The walking ranges of model.md §2.7 ([ref]).
@@ -46,12 +42,7 @@ struct WalkingRanges {
   /// Ranges of a leg position: 0 front, 1 middle, 2 hind (robot.hpp leg_position).
   const LegRanges& at(int position) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("front", front);
-    v("middle", middle);
-    v("hind", hind);
-  }
+  NEUROHEX_FIELDS(front, middle, hind)
 };
 
 /// Stance posture: offsets (degrees) added to the CTr and FTi walking ranges of every leg,
@@ -65,30 +56,11 @@ struct StancePosture {
   /// The higher stance of model.md §2.7: CTr {−25, 0}, FTi {+25, +25}.
   static StancePosture high();
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("ctr_offset_deg", ctr_offset_deg);
-    v("fti_offset_deg", fti_offset_deg);
-  }
+  NEUROHEX_FIELDS(ctr_offset_deg, fti_offset_deg)
 };
 
-/// Joint limits of the robot, degrees {min, max} (model.md §1). Targets are clipped to them.
-struct JointLimits {
-  std::array<double, 2> tc_deg{-70.0, 70.0};         ///< front and hind TC
-  std::array<double, 2> tc_middle_deg{-60.0, 60.0};  ///< middle TC
-  std::array<double, 2> ctr_deg{-75.0, 75.0};
-  std::array<double, 2> fti_deg{-130.0, -20.0};
-  std::array<double, 2> bj_deg{-45.0, 45.0};
-
-  template <class V>
-  void visit_fields(V& v) {
-    v("tc_deg", tc_deg);
-    v("tc_middle_deg", tc_middle_deg);
-    v("ctr_deg", ctr_deg);
-    v("fti_deg", fti_deg);
-    v("bj_deg", bj_deg);
-  }
-};
+/// Joint limits of the robot (robot.hpp): targets are clipped to them.
+using JointLimits = neurohex::JointLimits;
 
 /// Everything the mapping needs; defaults = model.md §1, §2.7.
 struct JointMapParams {
@@ -104,18 +76,8 @@ struct JointMapParams {
 
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("ranges", ranges);
-    v("posture", posture);
-    v("limits", limits);
-    v("tc_network", tc_network);
-    v("ctr_network", ctr_network);
-    v("fti_network", fti_network);
-    v("bj_normal", bj_normal);
-    v("bj_range_deg", bj_range_deg);
-    v("elevation_fti", elevation_fti);
-  }
+  NEUROHEX_FIELDS(ranges, posture, limits, tc_network, ctr_network, fti_network, bj_normal,
+                  bj_range_deg, elevation_fti)
 };
 
 /// What the reflexes of the control layer add to one leg each step. Shifts are in degrees, in

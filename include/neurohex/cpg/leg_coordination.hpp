@@ -24,6 +24,7 @@
 #include <array>
 #include <string_view>
 
+#include "neurohex/core/fields.hpp"
 #include "neurohex/cpg/delay_line.hpp"
 #include "neurohex/cpg/premotor.hpp"
 #include "neurohex/robot.hpp"
@@ -48,16 +49,8 @@ struct LegCoordinationParams {
 
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("tc_delay", tc_delay);
-    v("ctr_delay", ctr_delay);
-    v("fti_delay", fti_delay);
-    v("fti_scale", fti_scale);
-    v("tc_extra_delay", tc_extra_delay);
-    v("swing_rise_threshold", swing_rise_threshold);
-    v("stance_ctr", stance_ctr);
-  }
+  NEUROHEX_FIELDS(tc_delay, ctr_delay, fti_delay, fti_scale, tc_extra_delay, swing_rise_threshold,
+                  stance_ctr)
 };
 
 /// The network-unit signals of one leg after the delay lines and the stance clamp.

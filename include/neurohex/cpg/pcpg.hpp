@@ -10,6 +10,8 @@
 ///     falling ramp  p = 1 − 2·count/Δdown   while s = −1
 #include <string_view>
 
+#include "neurohex/core/fields.hpp"
+
 namespace neurohex::cpg {
 
 struct PcpgParams {
@@ -20,11 +22,7 @@ struct PcpgParams {
 
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("threshold", threshold);
-    v("initial_phase_steps", initial_phase_steps);
-  }
+  NEUROHEX_FIELDS(threshold, initial_phase_steps)
 };
 
 /// State of one post-processing channel.

@@ -9,6 +9,8 @@
 ///     FTi_mid  = tanh(g_fti_mid·n10 + b)     (middle legs)
 #include <string_view>
 
+#include "neurohex/core/fields.hpp"
+
 namespace neurohex::cpg {
 
 struct PremotorParams {
@@ -20,14 +22,7 @@ struct PremotorParams {
 
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("gain_tc", gain_tc);
-    v("gain_ctr", gain_ctr);
-    v("gain_fti_fh", gain_fti_fh);
-    v("gain_fti_mid", gain_fti_mid);
-    v("bias", bias);
-  }
+  NEUROHEX_FIELDS(gain_tc, gain_ctr, gain_fti_fh, gain_fti_mid, bias)
 };
 
 /// The five premotor signals of one step, in network units (−1…1).

@@ -14,6 +14,8 @@
 #include <array>
 #include <string_view>
 
+#include "neurohex/core/fields.hpp"
+
 namespace neurohex::cpg {
 
 inline constexpr int kPsnNeurons = 12;
@@ -29,16 +31,7 @@ struct PsnParams {
 
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("input_bias", input_bias);
-    v("w_p", w_p);
-    v("w_inh", w_inh);
-    v("w_hid", w_hid);
-    v("b_hid", b_hid);
-    v("w_out", w_out);
-    v("b_out", b_out);
-  }
+  NEUROHEX_FIELDS(input_bias, w_p, w_inh, w_hid, b_hid, w_out, b_out)
 };
 
 /// Outputs of the 12 neurons; n10 drives the middle-leg FTi, n11 the CTr and front/hind FTi.

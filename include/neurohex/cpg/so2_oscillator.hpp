@@ -11,6 +11,8 @@
 #include <array>
 #include <string_view>
 
+#include "neurohex/core/fields.hpp"
+
 namespace neurohex::cpg {
 
 /// Fixed weights of the oscillator (model.md §2.1).
@@ -22,12 +24,7 @@ struct So2Params {
   /// Throws InputError naming `where` and the key when a value is not finite or w_self ≤ 0.
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("w_self", w_self);
-    v("w_cross", w_cross);
-    v("initial_output", initial_output);
-  }
+  NEUROHEX_FIELDS(w_self, w_cross, initial_output)
 };
 
 /// Outputs o1, o2 of the oscillator (the activations are not needed: o = tanh(a)).

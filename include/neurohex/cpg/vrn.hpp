@@ -10,6 +10,8 @@
 ///     v  = tanh(g_v·(h1 + h2 − h3 − h4))
 #include <string_view>
 
+#include "neurohex/core/fields.hpp"
+
 namespace neurohex::cpg {
 
 struct VrnParams {
@@ -21,14 +23,7 @@ struct VrnParams {
 
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("w", w);
-    v("b", b);
-    v("gain_x", gain_x);
-    v("gain_y", gain_y);
-    v("gain_v", gain_v);
-  }
+  NEUROHEX_FIELDS(w, b, gain_x, gain_y, gain_v)
 };
 
 /// Output v of one VRN for PSN output n11 and steering input `steer` (I3 or I4). Stateless.

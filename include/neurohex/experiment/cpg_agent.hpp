@@ -4,6 +4,7 @@
 /// measured yaw, no reflexes, backbone at its normal posture.
 #include <string_view>
 
+#include "neurohex/core/fields.hpp"
 #include "neurohex/cpg/cpg.hpp"
 #include "neurohex/experiment/agent.hpp"
 
@@ -15,11 +16,7 @@ struct CpgAgentParams {
   cpg::CpgParams cpg;  ///< the whole CPG layer (model.md §2 defaults)
 
   void validate(std::string_view where) const;
-  template <class V>
-  void visit_fields(V& v) {
-    v("gait", gait);
-    v("cpg", cpg);
-  }
+  NEUROHEX_FIELDS(gait, cpg)
 };
 
 /// Pure CPG locomotion.

@@ -23,6 +23,7 @@
 #include <string_view>
 
 #include "neurohex/control/controller.hpp"
+#include "neurohex/core/fields.hpp"
 #include "neurohex/cpg/gait.hpp"
 #include "neurohex/experiment/cpg_agent.hpp"
 #include "neurohex/sim/world.hpp"
@@ -64,18 +65,8 @@ struct RunConfig {
   /// Validates everything (InputError naming the key); call before the simulation starts.
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("scenario", scenario);
-    v("gait", gait);
-    v("steps", steps);
-    v("seed", seed);
-    v("weights", weights);
-    v("learn_online", learn_online);
-    v("contact_threshold", contact_threshold);
-    v("world", world);
-    v("agent", agent);
-  }
+  NEUROHEX_FIELDS(scenario, gait, steps, seed, weights, learn_online, contact_threshold, world,
+                  agent)
 };
 
 /// Reads a YAML config file into `config` (keys present override; unknown keys → InputError).

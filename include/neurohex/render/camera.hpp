@@ -21,6 +21,8 @@
 #include <string_view>
 #include <utility>
 
+#include "neurohex/core/fields.hpp"
+
 namespace neurohex::render {
 
 /// How the look-at point is chosen.
@@ -49,16 +51,7 @@ struct CameraParams {
   /// so that track_body can be checked (pass 0 to skip that check).
   void validate(std::string_view where, int body_count = 0) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("mode", mode);
-    v("track_body", track_body);
-    v("distance_m", distance_m);
-    v("azimuth_deg", azimuth_deg);
-    v("elevation_deg", elevation_deg);
-    v("lookat_offset", lookat_offset);
-    v("lookat", lookat);
-  }
+  NEUROHEX_FIELDS(mode, track_body, distance_m, azimuth_deg, elevation_deg, lookat_offset, lookat)
 };
 
 /// Named views for `neurohex run --view`: "three_quarter" (the default CameraParams), "side"

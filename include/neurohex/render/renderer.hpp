@@ -30,6 +30,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "neurohex/core/fields.hpp"
 #include "neurohex/render/camera.hpp"
 #include "neurohex/render/image.hpp"
 
@@ -64,16 +65,7 @@ struct RenderParams {
   /// Throws InputError naming the key and range for a bad value.
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("shadows", shadows);
-    v("reflections", reflections);
-    v("skybox", skybox);
-    v("max_geoms", max_geoms);
-    v("samples", samples);
-    v("shadow_size", shadow_size);
-    v("rangefinder_rays", rangefinder_rays);
-  }
+  NEUROHEX_FIELDS(shadows, reflections, skybox, max_geoms, samples, shadow_size, rangefinder_rays)
 };
 
 /// An offscreen renderer of one model at a fixed image size.

@@ -17,6 +17,7 @@
 #include <string>
 #include <string_view>
 
+#include "neurohex/core/fields.hpp"
 #include "neurohex/render/image.hpp"
 
 namespace neurohex::render {
@@ -31,13 +32,7 @@ struct VideoParams {
   /// Throws InputError naming the key and range for a bad value.
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("fps", fps);
-    v("crf", crf);
-    v("preset", preset);
-    v("ffmpeg", ffmpeg);
-  }
+  NEUROHEX_FIELDS(fps, crf, preset, ffmpeg)
 };
 
 /// Finds a program like the shell would (a name is looked up on PATH, a path is checked as

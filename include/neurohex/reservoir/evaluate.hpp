@@ -32,6 +32,9 @@ struct SplitResult {
   std::vector<double> predictions;  ///< held-out predictions, one per held-out step
 };
 
+/// Share of a series `fm eval` trains on by default [choose]: the usual 80/20 split.
+inline constexpr double kDefaultTrainFraction = 0.8;
+
 /// Number of training steps for a series of `length` and a train fraction in (0, 1): at least
 /// one step on either side. Throws InputError naming --train-fraction otherwise.
 std::size_t train_length(std::size_t length, double train_fraction);

@@ -22,6 +22,8 @@
 #include <string_view>
 #include <utility>
 
+#include "neurohex/core/fields.hpp"
+
 namespace neurohex::reservoir {
 
 /// How the leak rate λ enters the state update. Named so that nobody confuses the two.
@@ -59,18 +61,8 @@ struct ReservoirParams {
   /// Throws InputError naming `where`, the key and its range when a value is out of range.
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("size", size);
-    v("spectral_radius", spectral_radius);
-    v("density", density);
-    v("input_density", input_density);
-    v("input_scale", input_scale);
-    v("state_bias", state_bias);
-    v("leak", leak);
-    v("leak_convention", leak_convention);
-    v("input_filter", input_filter);
-  }
+  NEUROHEX_FIELDS(size, spectral_radius, density, input_density, input_scale, state_bias, leak,
+                  leak_convention, input_filter)
 };
 
 /// Target distribution of intrinsic plasticity.
@@ -108,20 +100,8 @@ struct IpParams {
 
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("rule", rule);
-    v("eta", eta);
-    v("schedule", schedule);
-    v("warmup_steps", warmup_steps);
-    v("weibull_shape", weibull_shape);
-    v("weibull_scale", weibull_scale);
-    v("gaussian_mean", gaussian_mean);
-    v("gaussian_std", gaussian_std);
-    v("min_gain", min_gain);
-    v("max_gain", max_gain);
-    v("max_abs_bias", max_abs_bias);
-  }
+  NEUROHEX_FIELDS(rule, eta, schedule, warmup_steps, weibull_shape, weibull_scale, gaussian_mean,
+                  gaussian_std, min_gain, max_gain, max_abs_bias)
 };
 
 /// How RLS forgets old data.
@@ -151,14 +131,7 @@ struct RlsParams {
 
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("forgetting", forgetting);
-    v("forgetting_mode", forgetting_mode);
-    v("beta", beta);
-    v("max_covariance_ratio", max_covariance_ratio);
-    v("regularization", regularization);
-  }
+  NEUROHEX_FIELDS(forgetting, forgetting_mode, beta, max_covariance_ratio, regularization)
 };
 
 /// How several outputs (one per gait) are trained and read (model.md §3.4).
@@ -177,10 +150,7 @@ struct ReadoutParams {
 
   void validate(std::string_view) const {}
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("mode", mode);
-  }
+  NEUROHEX_FIELDS(mode)
 };
 
 /// Everything that defines an echo state network forward model.
@@ -193,13 +163,7 @@ struct EsnParams {
   /// Validates every section; messages read "<where>.reservoir: leak = 2 is outside (0, 1]".
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("reservoir", reservoir);
-    v("ip", ip);
-    v("rls", rls);
-    v("readout", readout);
-  }
+  NEUROHEX_FIELDS(reservoir, ip, rls, readout)
 };
 
 /// Largest reservoir accepted (the spectral scaling is O(N³)).

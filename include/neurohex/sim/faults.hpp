@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "neurohex/core/fields.hpp"
 #include "neurohex/robot.hpp"
 
 namespace neurohex::sim {
@@ -39,13 +40,7 @@ struct FootFault {
   double from_s = 0.0;  ///< onset (simulated s since reset), ≥ 0
 
   void validate(std::string_view where) const;
-  template <class V>
-  void visit_fields(V& v) {
-    v("legs", legs);
-    v("mode", mode);
-    v("value", value);
-    v("from_s", from_s);
-  }
+  NEUROHEX_FIELDS(legs, mode, value, from_s)
 };
 
 /// Joint angle sensors of one joint in each of `legs`.
@@ -57,14 +52,7 @@ struct JointSensorFault {
   double from_s = 0.0;
 
   void validate(std::string_view where) const;
-  template <class V>
-  void visit_fields(V& v) {
-    v("legs", legs);
-    v("joint", joint);
-    v("mode", mode);
-    v("value", value);
-    v("from_s", from_s);
-  }
+  NEUROHEX_FIELDS(legs, joint, mode, value, from_s)
 };
 
 /// Front range sensors of `sides` ("left", "right").
@@ -75,13 +63,7 @@ struct RangeFault {
   double from_s = 0.0;
 
   void validate(std::string_view where) const;
-  template <class V>
-  void visit_fields(V& v) {
-    v("sides", sides);
-    v("mode", mode);
-    v("value", value);
-    v("from_s", from_s);
-  }
+  NEUROHEX_FIELDS(sides, mode, value, from_s)
 };
 
 /// Servos of one joint in each of `legs` that stop following their commands.
@@ -91,12 +73,7 @@ struct JointStuckFault {
   double from_s = 0.0;
 
   void validate(std::string_view where) const;
-  template <class V>
-  void visit_fields(V& v) {
-    v("legs", legs);
-    v("joint", joint);
-    v("from_s", from_s);
-  }
+  NEUROHEX_FIELDS(legs, joint, from_s)
 };
 
 struct FaultParams {
@@ -109,13 +86,7 @@ struct FaultParams {
   bool any() const;
   /// Throws InputError naming `where`, the key and the allowed values.
   void validate(std::string_view where) const;
-  template <class V>
-  void visit_fields(V& v) {
-    v("foot", foot);
-    v("joint_sensor", joint_sensor);
-    v("range", range);
-    v("joint_stuck", joint_stuck);
-  }
+  NEUROHEX_FIELDS(foot, joint_sensor, range, joint_stuck)
 };
 
 /// The resolved faults (indices instead of names) and the stuck joints' held angles.

@@ -15,37 +15,29 @@
 /// shoulder (fixed) → TC → coxa → CTr → femur → FTi → tibia (with the foot at its tip), all
 /// segments pointing straight out sideways at zero angles (robot.hpp joint conventions).
 #include <array>
+#include <span>
 #include <string_view>
 
+#include "neurohex/core/config.hpp"
+#include "neurohex/core/fields.hpp"
 #include "neurohex/core/units.hpp"
+#include "neurohex/robot.hpp"
 
 namespace neurohex::sim {
 
 using neurohex::deg_to_rad;  // core/units.hpp
 using neurohex::rad_to_deg;
 
-/// A closed joint range in degrees.
-struct RangeDeg {
-  double lo = 0.0;
-  double hi = 0.0;
-  template <class V>
-  void visit_fields(V& v) {
-    v("lo_deg", lo);
-    v("hi_deg", hi);
-  }
-};
-
 /// All the numbers of the robot model. Defaults = model.md §1 [ref] unless marked "tuned".
 struct RobotParams {
   // ---- trunk (model.md §1) ----
-  double trunk_length_m = 0.43;    ///< whole trunk box length (x)
-  double trunk_width_m = 0.07;     ///< trunk box width (y)
-  double trunk_height_m = 0.065;   ///< trunk box height (z)
-  double front_length_m = 0.12;    ///< front segment length; the rear segment is the rest
-  double front_mass_kg = 0.84;     ///< front segment mass
-  double rear_mass_kg = 2.16;      ///< rear segment mass
-  double bj_normal_deg = -2.0;     ///< BJ posture in normal walking (model.md §1)
-  RangeDeg bj_range{-45.0, 45.0};  ///< BJ range (model.md §1)
+  double trunk_length_m = 0.43;   ///< whole trunk box length (x)
+  double trunk_width_m = 0.07;    ///< trunk box width (y)
+  double trunk_height_m = 0.065;  ///< trunk box height (z)
+  double front_length_m = 0.12;   ///< front segment length; the rear segment is the rest
+  double front_mass_kg = 0.84;    ///< front segment mass
+  double rear_mass_kg = 2.16;     ///< rear segment mass
+  double bj_normal_deg = -2.0;    ///< BJ posture in normal walking (model.md §1)
   // ---- leg mounts (x from the trunk centre; y = ± mount_y) ----
   double mount_x_front_m = 0.175;
   double mount_x_middle_m = 0.025;
@@ -60,11 +52,8 @@ struct RobotParams {
   double foot_mass_kg = 0.04;
   double segment_radius_m = 0.008;  ///< capsule radius of the leg segments [choose]
   double foot_radius_m = 0.01;      ///< foot sphere radius [choose]
-  // ---- joint ranges (model.md §1) ----
-  RangeDeg tc_range{-70.0, 70.0};         ///< front and hind legs
-  RangeDeg tc_range_middle{-60.0, 60.0};  ///< middle legs
-  RangeDeg ctr_range{-75.0, 75.0};
-  RangeDeg fti_range{-130.0, -20.0};
+  // ---- joint ranges (model.md §1; robot.hpp: the controller's limits have the same shape) ----
+  JointLimits joint_limits;
   // ---- actuators (model.md §1: upper limits) ----
   double leg_torque_limit_nm = 26.8;
   double bj_torque_limit_nm = 80.3;
@@ -86,43 +75,15 @@ struct RobotParams {
   double total_mass_kg() const;
   /// Throws InputError naming the key and range for a bad or out-of-limit value.
   void validate(std::string_view where) const;
+  /// Keys of earlier versions and what replaced them (named in the error for such a key).
+  static std::span<const RetiredKey> retired_keys();
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("trunk_length_m", trunk_length_m);
-    v("trunk_width_m", trunk_width_m);
-    v("trunk_height_m", trunk_height_m);
-    v("front_length_m", front_length_m);
-    v("front_mass_kg", front_mass_kg);
-    v("rear_mass_kg", rear_mass_kg);
-    v("bj_normal_deg", bj_normal_deg);
-    v("bj_range", bj_range);
-    v("mount_x_front_m", mount_x_front_m);
-    v("mount_x_middle_m", mount_x_middle_m);
-    v("mount_x_hind_m", mount_x_hind_m);
-    v("mount_y_m", mount_y_m);
-    v("shoulder_length_m", shoulder_length_m);
-    v("coxa_length_m", coxa_length_m);
-    v("femur_length_m", femur_length_m);
-    v("tibia_length_m", tibia_length_m);
-    v("segment_mass_kg", segment_mass_kg);
-    v("foot_mass_kg", foot_mass_kg);
-    v("segment_radius_m", segment_radius_m);
-    v("foot_radius_m", foot_radius_m);
-    v("tc_range", tc_range);
-    v("tc_range_middle", tc_range_middle);
-    v("ctr_range", ctr_range);
-    v("fti_range", fti_range);
-    v("leg_torque_limit_nm", leg_torque_limit_nm);
-    v("bj_torque_limit_nm", bj_torque_limit_nm);
-    v("max_joint_speed_rad_s", max_joint_speed_rad_s);
-    v("foot_friction", foot_friction);
-    v("leg_kp_nm_per_rad", leg_kp_nm_per_rad);
-    v("bj_kp_nm_per_rad", bj_kp_nm_per_rad);
-    v("joint_damping", joint_damping);
-    v("joint_armature", joint_armature);
-    v("substeps", substeps);
-  }
+  NEUROHEX_FIELDS(trunk_length_m, trunk_width_m, trunk_height_m, front_length_m, front_mass_kg,
+                  rear_mass_kg, bj_normal_deg, mount_x_front_m, mount_x_middle_m, mount_x_hind_m,
+                  mount_y_m, shoulder_length_m, coxa_length_m, femur_length_m, tibia_length_m,
+                  segment_mass_kg, foot_mass_kg, segment_radius_m, foot_radius_m, joint_limits,
+                  leg_torque_limit_nm, bj_torque_limit_nm, max_joint_speed_rad_s, foot_friction,
+                  leg_kp_nm_per_rad, bj_kp_nm_per_rad, joint_damping, joint_armature, substeps)
 };
 
 /// model.md §1 upper limits that validate() enforces.

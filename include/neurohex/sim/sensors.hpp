@@ -16,6 +16,8 @@
 ///   0.06 m riser is hit from about 0.39 m down to 0.10 m ahead (0.15 m obstacle: 0.39 m to 0).
 #include <string_view>
 
+#include "neurohex/core/fields.hpp"
+
 namespace neurohex::sim {
 
 /// Sensor model parameters.
@@ -36,16 +38,8 @@ struct SensorParams {
   /// Throws InputError naming the key and range.
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("noise_sigma", noise_sigma);
-    v("range_m", range_m);
-    v("range_yaw_deg", range_yaw_deg);
-    v("range_pitch_deg", range_pitch_deg);
-    v("range_y_m", range_y_m);
-    v("touch_site_scale", touch_site_scale);
-    v("foot_force_mean", foot_force_mean);
-  }
+  NEUROHEX_FIELDS(noise_sigma, range_m, range_yaw_deg, range_pitch_deg, range_y_m, touch_site_scale,
+                  foot_force_mean)
 };
 
 /// f = min(1, F / F_ref) for a normal force F ≥ 0 (N) and F_ref > 0.

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "neurohex/core/fields.hpp"
+
 namespace neurohex::sim {
 
 /// Ranges of the start draw (defaults = model.md §6).
@@ -21,14 +23,7 @@ struct StartParams {
   /// Throws InputError naming the key and range.
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("distance_min_m", distance_min_m);
-    v("distance_max_m", distance_max_m);
-    v("lateral_max_m", lateral_max_m);
-    v("heading_max_deg", heading_max_deg);
-    v("settle_s", settle_s);
-  }
+  NEUROHEX_FIELDS(distance_min_m, distance_max_m, lateral_max_m, heading_max_deg, settle_s)
 };
 
 /// One drawn start.

@@ -22,6 +22,8 @@
 #include <utility>
 #include <vector>
 
+#include "neurohex/core/fields.hpp"
+
 namespace neurohex::sim {
 
 /// The scenarios of model.md §6.
@@ -80,28 +82,10 @@ struct TerrainParams {
   /// The cell and filter-work limits above (part of validate()).
   void validate_uneven_work(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("kind", kind);
-    v("feature_width_m", feature_width_m);
-    v("ground_friction", ground_friction);
-    v("gap_width_m", gap_width_m);
-    v("gap_floor_depth_m", gap_floor_depth_m);
-    v("platform_length_m", platform_length_m);
-    v("obstacle_height_m", obstacle_height_m);
-    v("obstacle_depth_m", obstacle_depth_m);
-    v("stairs_steps", stairs_steps);
-    v("stairs_rise_m", stairs_rise_m);
-    v("stairs_tread_m", stairs_tread_m);
-    v("stairs_landing_m", stairs_landing_m);
-    v("uneven_relief_m", uneven_relief_m);
-    v("uneven_length_m", uneven_length_m);
-    v("uneven_cell_m", uneven_cell_m);
-    v("uneven_smoothing_m", uneven_smoothing_m);
-    v("uneven_fade_m", uneven_fade_m);
-    v("uneven_base_m", uneven_base_m);
-    v("course", course);
-  }
+  NEUROHEX_FIELDS(kind, feature_width_m, ground_friction, gap_width_m, gap_floor_depth_m,
+                  platform_length_m, obstacle_height_m, obstacle_depth_m, stairs_steps,
+                  stairs_rise_m, stairs_tread_m, stairs_landing_m, uneven_relief_m, uneven_length_m,
+                  uneven_cell_m, uneven_smoothing_m, uneven_fade_m, uneven_base_m, course)
 };
 
 /// Where the feature is: what the success criteria and the summary need.

@@ -37,6 +37,7 @@
 #include <vector>
 
 #include "neurohex/core/error.hpp"
+#include "neurohex/core/fields.hpp"
 #include "neurohex/robot.hpp"
 #include "neurohex/sim/changes.hpp"
 #include "neurohex/sim/faults.hpp"
@@ -63,13 +64,7 @@ struct StandParams {
   double drop_clearance_m = 0.002;                  ///< feet this far above ground at placement
 
   void validate(std::string_view where) const;
-  template <class V>
-  void visit_fields(V& v) {
-    v("tc_deg", tc_deg);
-    v("ctr_deg", ctr_deg);
-    v("fti_deg", fti_deg);
-    v("drop_clearance_m", drop_clearance_m);
-  }
+  NEUROHEX_FIELDS(tc_deg, ctr_deg, fti_deg, drop_clearance_m)
 };
 
 /// Thresholds of the instability detector.
@@ -79,12 +74,7 @@ struct StabilityParams {
   double max_height_m = 3.0;             ///< |root z| above this = flying off
 
   void validate(std::string_view where) const;
-  template <class V>
-  void visit_fields(V& v) {
-    v("max_root_speed_m_s", max_root_speed_m_s);
-    v("max_joint_speed_rad_s", max_joint_speed_rad_s);
-    v("max_height_m", max_height_m);
-  }
+  NEUROHEX_FIELDS(max_root_speed_m_s, max_joint_speed_rad_s, max_height_m)
 };
 
 /// Everything a World is built from.
@@ -102,17 +92,7 @@ struct WorldParams {
 
   /// Validates every part (InputError names "<where>.<part>" and the key).
   void validate(std::string_view where) const;
-  template <class V>
-  void visit_fields(V& v) {
-    v("robot", robot);
-    v("terrain", terrain);
-    v("sensors", sensors);
-    v("start", start);
-    v("stand", stand);
-    v("stability", stability);
-    v("faults", faults);
-    v("changes", changes);
-  }
+  NEUROHEX_FIELDS(robot, terrain, sensors, start, stand, stability, faults, changes)
 };
 
 /// Pose of the rear segment (the body the model's metrics use).
