@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
+#include "neurohex/core/fields.hpp"
+
 namespace neurohex {
 namespace {
 
@@ -82,6 +87,51 @@ TEST(Config, SaveThenLoadRoundTrips) {
   EXPECT_EQ(b.size, 7);
   EXPECT_EQ(b.color, Color::Green);
   EXPECT_DOUBLE_EQ(b.inner.gain, -0.25);
+}
+
+struct WithRetired {
+  int size = 30;
+  double leak = 0.9;
+  NEUROHEX_FIELDS(size, leak)
+  static std::span<const RetiredKey> retired_keys() {
+    static constexpr std::array<RetiredKey, 1> kKeys = {{{"length", "size (neurons)"}}};
+    return kKeys;
+  }
+};
+
+TEST(Config, FieldsMacroListsEveryFieldUnderItsName) {
+  WithRetired w;
+  std::vector<std::string> names;
+  auto collect = [&names](std::string_view name, auto&) { names.emplace_back(name); };
+  w.visit_fields(collect);
+  EXPECT_EQ(names, (std::vector<std::string>{"size", "leak"}));
+  load_params(YAML::Load("size: 7\nleak: 0.5"), "t.yaml", w);
+  EXPECT_EQ(w.size, 7);
+  EXPECT_DOUBLE_EQ(w.leak, 0.5);
+  EXPECT_EQ(params_to_yaml(w)["size"].as<int>(), 7);
+}
+
+TEST(Config, RetiredKeyNamesItsReplacement) {
+  WithRetired w;
+  try {
+    load_params(YAML::Load("length: 7"), "t.yaml", w);
+    FAIL() << "a retired key was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "t.yaml: 'length' is a key of an earlier version; it was replaced by size (neurons)");
+  }
+  struct Outer {
+    WithRetired inner;
+    NEUROHEX_FIELDS(inner)
+  } outer;
+  try {
+    load_params(YAML::Load("inner: {length: 7}"), "t.yaml", outer);
+    FAIL() << "a retired nested key was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.yaml.inner: 'length' is a key of an earlier version"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

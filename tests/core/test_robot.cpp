@@ -4,6 +4,8 @@
 
 #include <set>
 
+#include "neurohex/core/error.hpp"
+
 namespace neurohex {
 namespace {
 
@@ -32,6 +34,31 @@ TEST(Robot, LegClassification) {
   EXPECT_TRUE(is_hind(Leg::L3));
   EXPECT_TRUE(is_left(Leg::L2));
   EXPECT_FALSE(is_left(Leg::R3));
+}
+
+TEST(Robot, JointLimitsOfEveryJoint) {
+  const JointLimits l;
+  EXPECT_EQ(l.of_joint(joint_index(Leg::R1, LegJoint::TC)), l.tc_deg);
+  EXPECT_EQ(l.of_joint(joint_index(Leg::L2, LegJoint::TC)), l.tc_middle_deg);
+  EXPECT_EQ(l.of_joint(joint_index(Leg::R3, LegJoint::CTr)), l.ctr_deg);
+  EXPECT_EQ(l.of_joint(joint_index(Leg::L1, LegJoint::FTi)), l.fti_deg);
+  EXPECT_EQ(l.of_joint(kBackboneJoint), l.bj_deg);
+}
+
+TEST(Robot, JointLimitsValidateNamesTheKey) {
+  JointLimits l;
+  EXPECT_NO_THROW(l.validate("limits"));
+  l.ctr_deg = {10.0, 10.05};  // narrower than 0.1°
+  EXPECT_THROW(l.validate("limits"), InputError);
+  l = {};
+  l.fti_deg = {-200.0, -20.0};
+  try {
+    l.validate("limits");
+    FAIL() << "FTi beyond a half turn was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("limits: fti_deg[0] = -200"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -5,10 +5,10 @@
 
 #include <string>
 
+#include "../support/input_error.hpp"
 #include "neurohex/core/config.hpp"
 #include "neurohex/core/error.hpp"
 #include "neurohex/core/yaml_keys.hpp"
-#include "../support/input_error.hpp"
 
 namespace neurohex {
 namespace {

@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <string>
 
+#include "../support/input_error.hpp"
 #include "neurohex/core/atomic_file.hpp"
 #include "neurohex/core/error.hpp"
 #include "neurohex/core/series_io.hpp"
-#include "../support/input_error.hpp"
 
 namespace neurohex {
 namespace {

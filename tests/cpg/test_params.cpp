@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
+#include "../support/input_error.hpp"
 #include "neurohex/core/config.hpp"
 #include "neurohex/core/error.hpp"
 #include "neurohex/cpg/cpg.hpp"
-#include "../support/input_error.hpp"
 
 namespace neurohex::cpg {
 namespace {

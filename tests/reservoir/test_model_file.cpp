@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "neurohex/core/error.hpp"
 #include "../support/input_error.hpp"
+#include "neurohex/core/error.hpp"
 
 namespace neurohex::reservoir {
 namespace {

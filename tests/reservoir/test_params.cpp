@@ -4,9 +4,9 @@
 
 #include <string>
 
+#include "../support/input_error.hpp"
 #include "neurohex/core/config.hpp"
 #include "neurohex/core/error.hpp"
-#include "../support/input_error.hpp"
 
 namespace neurohex::reservoir {
 namespace {

@@ -6,9 +6,9 @@
 
 #include <cmath>
 
+#include "../support/input_error.hpp"
 #include "neurohex/core/error.hpp"
 #include "neurohex/sim/world.hpp"
-#include "../support/input_error.hpp"
 
 namespace neurohex::sim {
 namespace {

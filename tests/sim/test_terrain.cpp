@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "neurohex/sim/world.hpp"
 #include "../support/input_error.hpp"
+#include "neurohex/sim/world.hpp"
 
 namespace neurohex::sim {
 namespace {
@@ -111,7 +111,9 @@ TEST(Terrain, UnevenPatchFollowsTheSeededFieldThenFlat) {
 }
 
 TEST(Terrain, BadSizesAreRefusedWithTheirName) {
-  auto message = [](TerrainParams t) { return test::input_error_of([&] { t.validate("terrain"); }); };
+  auto message = [](TerrainParams t) {
+    return test::input_error_of([&] { t.validate("terrain"); });
+  };
   TerrainParams t;
   t.gap_width_m = 1.5;
   EXPECT_NE(message(t).find("gap_width_m"), std::string::npos);
