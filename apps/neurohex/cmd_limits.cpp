@@ -64,7 +64,8 @@ std::string limit_text(const std::optional<double>& m, double reference) {
 
 void run(const LimitsArgs& a) {
   const auto config = build(a);
-  experiment::warn_on_weights_sensor_mismatch(config.base.weights, config.base.world.sensors);
+  experiment::warn_on_weights_mismatch(config.base.weights, config.base.world.sensors,
+                                       config.base.agent);
   const auto r = experiment::find_limits(config, true);
   if (a.json) {
     std::cout << r.to_json(config).dump(2) << "\n";

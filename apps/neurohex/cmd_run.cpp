@@ -190,12 +190,7 @@ void run(const RunOptionsCli& o) {
   options.stop_on_success = !o.keep_going;
   options.stop_on_flip = !o.keep_going;
   options.observer = recorder.get();
-  experiment::warn_on_weights_sensor_mismatch(config.weights, config.world.sensors);
-  if (!config.weights.empty()) {
-    for (const auto& d : control::check_weights_controller(config.weights, config.agent))
-      fmt::print(stderr, "warning: {} was trained under other controller params: {}\n",
-                 config.weights, d);
-  }
+  experiment::warn_on_weights_mismatch(config.weights, config.world.sensors, config.agent);
   const experiment::RunResult result = experiment::run_scenario(config, options);
   experiment::write_run_outputs(dir, config, result);
   folder.keep();

@@ -49,4 +49,13 @@ void warn_on_weights_sensor_mismatch(const std::filesystem::path& path,
     fmt::print(stderr, "warning: {}\n", *w);
 }
 
+void warn_on_weights_mismatch(const std::filesystem::path& path, const sim::SensorParams& sensors,
+                              const control::ControllerParams& agent) {
+  if (path.empty()) return;
+  warn_on_weights_sensor_mismatch(path, sensors);
+  for (const auto& d : control::check_weights_controller(path, agent))
+    fmt::print(stderr, "warning: {} was trained under other controller params: {}\n", path.string(),
+               d);
+}
+
 }  // namespace neurohex::experiment

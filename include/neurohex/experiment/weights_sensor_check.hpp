@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "neurohex/control/controller.hpp"
 #include "neurohex/sim/sensors.hpp"
 
 namespace neurohex::experiment {
@@ -25,5 +26,12 @@ std::optional<std::string> weights_sensor_mismatch(const std::filesystem::path& 
 /// Prints the warning above, if any, to stderr as "warning: …". Nothing for an empty path.
 void warn_on_weights_sensor_mismatch(const std::filesystem::path& path,
                                      const sim::SensorParams& sensors);
+
+/// Every warning a run with the weights at `path` should print before it starts: the sensor
+/// check above, and one line per controller key whose trained value differs from the run's
+/// (control::check_weights_controller). Nothing for an empty path. Every command that runs
+/// the controller with a weights file calls it.
+void warn_on_weights_mismatch(const std::filesystem::path& path, const sim::SensorParams& sensors,
+                              const control::ControllerParams& agent);
 
 }  // namespace neurohex::experiment
