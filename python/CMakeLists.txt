@@ -36,6 +36,7 @@ pybind11_add_module(neurohex_python MODULE NO_EXTRAS
   src/env.cpp
   src/bind_env.cpp
   src/bind_mujoco.cpp
+  src/state_codec.cpp
   src/env_state.cpp
   src/bind_state.cpp
   src/bench.cpp)

@@ -23,6 +23,7 @@ from ._core import (  # noqa: F401
     NumericalError,
     RenderError,
     Reservoir,
+    SUMMARY_FIELDS,
     SimulationError,
     gait_mi,
     nrmse,
@@ -67,38 +68,10 @@ __all__ = [
     "RenderError",
     "Reservoir",
     "SimulationError",
+    "SUMMARY_FIELDS",
     "gait_mi",
     "nrmse",
     "read_series",
     "train_length",
 ]
 
-
-def _controller_reduce(self):
-    """pickle of a Controller: its parameters, gait, learning flag and the six forward models
-    as a weights file (what `save_weights` writes). The unpickled controller is the pickled one
-    after reset(): same learned weights, a new episode (CPG phase, filters and integrators
-    restart). copy.deepcopy copies everything, including the episode state."""
-    import os
-    import tempfile
-
-    with tempfile.TemporaryDirectory() as folder:
-        path = os.path.join(folder, "weights.json")
-        self.save_weights(path)
-        with open(path, encoding="utf-8") as f:
-            text = f.read()
-    return (_controller_from_pickle, (self.gait, self.params, text, self.learning))
-
-
-def _controller_from_pickle(gait, params, weights_text, learning):
-    import os
-    import tempfile
-
-    with tempfile.TemporaryDirectory() as folder:
-        path = os.path.join(folder, "weights.json")
-        with open(path, "w", encoding="utf-8") as f:
-            f.write(weights_text)
-        return Controller(gait=gait, weights=path, params=params, learning=learning)
-
-
-Controller.__reduce__ = _controller_reduce

@@ -118,6 +118,10 @@ class Env(_Base):
     out_of_range:      "refuse" (ValueError naming the joint) or "clamp" (np.clip onto the
                        action space); never silent
     observation_mode:  "array" (shape (65,), OBSERVATION_NAMES) or "dict" (OBSERVATION_GROUPS)
+    changes:           body, sensor and ground changes, a list of specs in the syntax of
+                       `neurohex run --change` (e.g. ["foot-gain:L1:0.5@40"]); checked by the
+                       CLI's parser, with its messages; an onset after max_episode_steps is
+                       refused
     The other keywords are those of neurohex._core.Env (docs/python.md).
     """
 
@@ -126,7 +130,8 @@ class Env(_Base):
     def __init__(self, scenario="flat", *, render_mode=None, max_episode_steps=None,
                  reward="progress", action_mode="raw", out_of_range="refuse",
                  observation_mode="array", gait=None, seed=0, controller=None, world=None,
-                 render_width=320, render_height=240, camera=None, _spec_id=None, **terrain):
+                 render_width=320, render_height=240, camera=None, changes=None, _spec_id=None,
+                 **terrain):
         _choose("render_mode", render_mode, (None, *RENDER_MODES))
         _choose("action_mode", action_mode, ACTION_MODES)
         _choose("out_of_range", out_of_range, OUT_OF_RANGE)
@@ -140,10 +145,12 @@ class Env(_Base):
                             action_mode=action_mode, out_of_range=out_of_range,
                             observation_mode=observation_mode, gait=gait, seed=seed,
                             controller=controller, world=world, render_width=render_width,
-                            render_height=render_height, camera=camera, **terrain)
+                            render_height=render_height, camera=camera, changes=changes,
+                            **terrain)
         self._core = _core.Env(scenario=scenario, gait=gait, seed=seed, controller=controller,
                                world=world, render_width=render_width,
-                               render_height=render_height, camera=camera, **terrain)
+                               render_height=render_height, camera=camera, changes=changes,
+                               **terrain)
         limit = round(self._core.time_limit_s / self._core.dt)
         if max_episode_steps is None:
             max_episode_steps = limit
@@ -153,6 +160,9 @@ class Env(_Base):
                              f"allowed range [1, {limit}] (the {scenario} scenario's time limit "
                              f"{self._core.time_limit_s:g} s at 27 steps/s)")
         self.max_episode_steps = max_episode_steps
+        # as `neurohex run --steps N --change ...`: no change may begin after the episode's end
+        _core._require_change_onsets_before(self._core, max_episode_steps * self._core.dt,
+                                            "Env: changes")
         self.render_mode = render_mode
         self.action_mode = action_mode
         self.out_of_range = out_of_range
@@ -298,12 +308,10 @@ class Env(_Base):
         return other
 
     def __reduce__(self):
+        # The constructor's arguments (a Controller among them pickles its complete state)
+        # and the complete state as bytes: the unpickled Env, built from the same arguments,
+        # steps on bit for bit (its built-in controller included).
         self._require_open()
-        if self._kwargs["controller"] is not None:
-            raise TypeError("Env: an Env with a built-in controller cannot be pickled (the "
-                            "controller's episode state has no serial form); use "
-                            "copy.deepcopy or get_state()/set_state() in one process, or "
-                            "pickle an Env(controller=None)")
         state = self.get_state()
         return (_unpickle_env, (self._kwargs, self.spec.id, _core.__version__,
                                 self._core._state_to_bytes(state._core), state._py))

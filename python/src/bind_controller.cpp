@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <string>
@@ -57,6 +58,40 @@ class TelemetryCollector final : public experiment::SignalVisitor {
   std::vector<std::pair<std::string, double>> singles_;
 };
 
+/// The novelty gate's state per leg (control/novelty_gate.hpp), arrays in leg order: whether
+/// the forward model learned in the step, the gate's stride counters, how often it opened and
+/// the last whole stride's RMS error and NRMSE (NaN before the first). "gate" (open, 0/1) is
+/// one of the controller's signals.
+void add_gate_state(const control::Controller& c, py::dict& d) {
+  std::array<double, kLegCount> learned{}, openings{}, open_strides{}, mismatched{}, fitting{},
+      strides{}, rms{}, nrmse{};
+  for (std::size_t i = 0; i < kLegCount; ++i) {
+    const control::NoveltyGateState& g = c.state().gates[i];
+    learned[i] = c.telemetry().legs[i].learning ? 1.0 : 0.0;
+    openings[i] = static_cast<double>(g.openings);
+    open_strides[i] = g.open ? g.open_strides : 0.0;
+    mismatched[i] = g.mismatched_run;
+    fitting[i] = g.fitting_run;
+    strides[i] = g.count;
+    const auto last = static_cast<std::size_t>((g.head + control::kMaxGateStrides - 1) %
+                                               control::kMaxGateStrides);
+    rms[i] = g.count > 0 ? g.history[last].rms : std::nan("");
+    nrmse[i] = g.count > 0 ? g.history[last].nrmse : std::nan("");
+  }
+  const auto put = [&d](const char* key, const std::array<double, kLegCount>& v) {
+    d[key] = to_array(v.data(), v.size());
+  };
+  d["gate_enabled"] = c.params().gate.enabled;
+  put("learned", learned);
+  put("gate_openings", openings);
+  put("gate_open_strides", open_strides);
+  put("gate_mismatched_strides", mismatched);
+  put("gate_fitting_strides", fitting);
+  put("gate_strides_kept", strides);
+  put("gate_last_stride_rms", rms);
+  put("gate_last_stride_nrmse", nrmse);
+}
+
 /// Telemetry of the last step: every controller signal under its CSV name (docs/signals.md),
 /// plus the older names: target (= foot), prediction (= pred), error (= error_raw),
 /// filtered_error (= error_filtered), bj_command (network units) and adaptive_event.
@@ -71,6 +106,7 @@ py::dict telemetry(const control::Controller& c) {
   d["filtered_error"] = d["error_filtered"];
   d["bj_command"] = t.bj_command;
   d["adaptive_event"] = t.adaptive_event;
+  add_gate_state(c, d);
   return d;
 }
 
@@ -139,7 +175,10 @@ Controller(gait="tetrapod", seed=1, weights=None, params=None, adaptation=None, 
           "telemetry", [](const PyController& c) { return telemetry(c.controller()); },
           "The controller's signals of the last step under their series.csv names (per-leg "
           "signals as arrays R1 … L3, docs/signals.md), plus the older keys target, prediction, "
-          "error (the raw error), filtered_error, bj_command (network units), adaptive_event.")
+          "error (the raw error), filtered_error, bj_command (network units), adaptive_event, and "
+          "the novelty gate's state: gate_enabled, learned, gate_openings, gate_open_strides, "
+          "gate_mismatched_strides, gate_fitting_strides, gate_strides_kept, "
+          "gate_last_stride_rms, gate_last_stride_nrmse (docs/python.md).")
       .def_property_readonly(
           "params", [](const PyController& c) { return params_to_dict(c.controller().params()); })
       .def("save_weights", &save_controller_weights, py::arg("path"),

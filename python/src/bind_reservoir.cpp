@@ -335,9 +335,6 @@ void bind_reservoir(py::module_& m) {
           "from_json",
           [](const std::string& text) { return reservoir::model_from_json(text, "from_json"); },
           py::arg("text"))
-      .def(py::pickle(
-          [](const Esn& e) { return reservoir::model_to_json(e); },
-          [](const std::string& text) { return reservoir::model_from_json(text, "pickle"); }))
       .def("__repr__", [](const Esn& e) {
         return fmt::format("Reservoir(inputs={}, outputs={}, seed={}, size={}, learning={})",
                            e.inputs(), e.outputs(), e.seed(), e.size(),

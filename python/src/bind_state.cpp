@@ -1,7 +1,8 @@
 /// Save, restore and copy: neurohex._core.EnvState, Env._get_state/_set_state and their
-/// bytes (env_state.hpp), and copy/deepcopy of neurohex.Controller (a C++ copy: every weight,
-/// reservoir state, CPG phase and filter). Added to the classes bind_env.cpp and
-/// bind_controller.cpp define.
+/// bytes (env_state.hpp); copy/deepcopy of neurohex.Controller and neurohex.Reservoir (a C++
+/// copy: every weight, reservoir state, CPG phase and filter) and their pickle (the same
+/// complete state as bytes, state_codec.hpp). Added to the classes bind_reservoir.cpp,
+/// bind_env.cpp and bind_controller.cpp define.
 #include <pybind11/stl.h>
 
 #include <memory>
@@ -11,6 +12,7 @@
 #include "controller_py.hpp"
 #include "env.hpp"
 #include "env_state.hpp"
+#include "state_codec.hpp"
 
 namespace neurohex::python {
 
@@ -32,7 +34,21 @@ void bind_state(py::module_& m) {
   controller.def("__copy__", [](const PyController& c) { return c.clone(); })
       .def(
           "__deepcopy__", [](const PyController& c, const py::dict&) { return c.clone(); },
-          py::arg("memo"));
+          py::arg("memo"))
+      .def(py::pickle(
+          [](const PyController& c) { return py::bytes(controller_to_bytes(c.controller())); },
+          [](const py::bytes& b) {
+            return std::make_shared<PyController>(
+                std::make_shared<control::Controller>(controller_from_bytes(std::string(b))));
+          }));
+  auto esn = py::reinterpret_borrow<py::class_<reservoir::Esn>>(m.attr("Reservoir"));
+  esn.def("__copy__", [](const reservoir::Esn& e) { return reservoir::Esn(e); })
+      .def(
+          "__deepcopy__",
+          [](const reservoir::Esn& e, const py::dict&) { return reservoir::Esn(e); },
+          py::arg("memo"))
+      .def(py::pickle([](const reservoir::Esn& e) { return py::bytes(esn_to_bytes(e)); },
+                      [](const py::bytes& b) { return esn_from_bytes(std::string(b)); }));
 }
 
 }  // namespace neurohex::python

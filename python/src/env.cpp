@@ -7,6 +7,7 @@
 
 #include "neurohex/core/error.hpp"
 #include "neurohex/experiment/adaptive_agent.hpp"
+#include "neurohex/experiment/course_agents.hpp"
 #include "neurohex/experiment/cpg_agent.hpp"
 #include "neurohex/experiment/run_config.hpp"
 
@@ -25,8 +26,11 @@ std::unique_ptr<experiment::Agent> make_agent(const EnvConfig& c) {
     return std::make_unique<experiment::CpgAgent>(p);
   }
   if (!c.controller) return nullptr;
-  return std::make_unique<experiment::AdaptiveAgent>(
+  auto adaptive = std::make_unique<experiment::AdaptiveAgent>(
       c.controller->shared(), c.controller->controller().params().integrator.warmup_steps);
+  if (!c.auto_gait) return adaptive;
+  return std::make_unique<experiment::AutoAgent>(std::move(adaptive),
+                                                 control::GaitSelectorParams{});
 }
 
 }  // namespace
@@ -47,6 +51,9 @@ const SensorFrame& Env::reset(std::optional<std::uint64_t> seed) {
   } else if (started_) {
     ++episode_seed_;
   }
+  // An auto-gait episode starts in the cruise gait, as `neurohex run --gait auto` does (the
+  // agent's reset restarts the controller at t = 0 in its current gait).
+  if (config_.auto_gait) config_.controller->set_gait(config_.gait);
   const SensorFrame& frame = episode_.reset(episode_seed_);
   if (renderer_) renderer_stale_ = true;
   metrics_ = EpisodeMetrics{};

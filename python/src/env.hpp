@@ -5,7 +5,7 @@
 /// metrics and success judging are theirs.
 ///
 ///  - reset(seed) draws the terrain and the start from the seed (World::reset) and restarts the
-///    built-in controller, if any;
+///    built-in controller, if any (with gait "auto", in the selector's cruise gait);
 ///  - step(action) advances one control step (1/27 s) toward 19 joint targets, or, with no
 ///    action, toward what the built-in controller commands for the current observation;
 ///  - reward = forward progress of the rear segment's CoM along world x during the step (m);
@@ -65,6 +65,10 @@ struct EnvConfig {
   std::shared_ptr<PyController> controller;
   /// The pure CPG of the CLI (experiment::CpgAgent: no forward models) acts; no controller.
   bool pure_cpg = false;
+  /// gait="auto" (`neurohex run --gait auto`): the behaviour selector switches the controller's
+  /// gait while it walks (experiment::AutoAgent); every episode starts in its cruise gait
+  /// (`gait` holds it). Needs an adaptive controller.
+  bool auto_gait = false;
   int render_width = 320;
   int render_height = 240;
   render::CameraParams camera;

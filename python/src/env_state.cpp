@@ -1,70 +1,14 @@
 #include "env_state.hpp"
 
-#include <cstring>
-#include <stdexcept>
-#include <type_traits>
+#include <memory>
 
 #include "neurohex/core/error.hpp"
+#include "state_codec.hpp"
 
 namespace neurohex::python {
 namespace {
 
-constexpr char kMagic[8] = {'N', 'H', 'E', 'N', 'V', 'S', 'T', 'A'};
-
-/// Appends trivially copyable values and length-prefixed texts; Reader takes them back.
-class Bytes {
- public:
-  template <class T>
-  void put(const T& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    out.append(reinterpret_cast<const char*>(&v), sizeof(T));
-  }
-  void put_text(const std::string& s) {
-    put(static_cast<std::uint64_t>(s.size()));
-    out += s;
-  }
-  template <class T>
-  void put_optional(const std::optional<T>& v) {
-    put(v.has_value());
-    put(v.value_or(T{}));
-  }
-  std::string out;
-};
-
-class Reader {
- public:
-  explicit Reader(const std::string& in) : in_(in) {}
-  template <class T>
-  T get() {
-    static_assert(std::is_trivially_copyable_v<T>);
-    T v{};
-    need(sizeof(T));
-    std::memcpy(&v, in_.data() + at_, sizeof(T));
-    at_ += sizeof(T);
-    return v;
-  }
-  std::string get_text() {
-    const auto n = get<std::uint64_t>();
-    need(n);
-    std::string s = in_.substr(at_, n);
-    at_ += n;
-    return s;
-  }
-  template <class T>
-  std::optional<T> get_optional() {
-    const bool has = get<bool>();
-    const T v = get<T>();
-    return has ? std::optional<T>(v) : std::nullopt;
-  }
-  bool done() const { return at_ == in_.size(); }
-
- private:
-  void need(std::size_t n) const {
-    if (at_ + n > in_.size()) throw InputError("Env.set_state: the state bytes are truncated");
-  }
-  const std::string& in_;
-  std::size_t at_ = 0;
-};
+constexpr char kMagic[9] = "NHENVSTA";
 
 void put_metrics(Bytes& b, const EpisodeMetrics& m) {
   for (const double v : {m.distance_m, m.lateral_drift_m, m.heading_change_deg, m.max_roll_deg,
@@ -97,6 +41,12 @@ EpisodeMetrics get_metrics(Reader& r) {
 }  // namespace
 
 EnvState Env::save_state() const {
+  if (config_.auto_gait) {
+    throw InputError(
+        "Env.get_state: an Env with gait=\"auto\" cannot be saved yet (the behaviour "
+        "selector's state has no copy); get_state, set_state, copy.deepcopy and pickle work "
+        "with a fixed gait");
+  }
   EnvState s{episode_.save_state()};
   s.last_action = last_action_;
   s.metrics = metrics_;
@@ -136,17 +86,11 @@ void Env::restore_state(const EnvState& s) {
 }
 
 std::string env_state_to_bytes(const Env& env, const EnvState& s) {
-  if (s.has_agent()) {
-    throw InputError(
-        "Env: an Env with a built-in controller cannot be pickled (the controller's episode "
-        "state has no serial form); use copy.deepcopy or get_state()/set_state() in one "
-        "process, or pickle an Env(controller=None)");
-  }
   const experiment::EpisodeState& e = s.episode;
   Bytes b;
-  for (const char c : kMagic) b.put(c);
-  b.put(kEnvStateVersion);
+  b.put_header(kMagic, kEnvStateVersion);
   b.put_text(sim::world_state_to_bytes(env.world(), e.world));
+  put_agreement(b, e.agreement);
   b.put(e.frame);
   b.put(e.last);
   b.put(e.steps);
@@ -160,22 +104,22 @@ std::string env_state_to_bytes(const Env& env, const EnvState& s) {
   b.put(s.episode_seed);
   b.put(s.started);
   b.put(s.done);
+  // The built-in controller: none, the pure CPG, or the adaptive agent with its controller.
+  const auto kind = static_cast<std::uint8_t>(s.cpg_agent ? 1 : s.adaptive_agent ? 2 : 0);
+  b.put(kind);
+  if (s.cpg_agent) put_cpg_agent(b, *s.cpg_agent);
+  if (s.adaptive_agent) {
+    put_adaptive_run_state(b, *s.adaptive_agent);
+    put_controller(b, s.adaptive_agent->controller());
+  }
   return std::move(b.out);
 }
 
 EnvState env_state_from_bytes(const Env& env, const std::string& bytes) {
-  Reader r(bytes);
-  for (const char c : kMagic) {
-    if (r.get<char>() != c) throw InputError("Env.set_state: these bytes are not an Env state");
-  }
-  const auto version = r.get<std::uint32_t>();
-  if (version != kEnvStateVersion) {
-    throw InputError("Env.set_state: Env state format version " + std::to_string(version) +
-                     " (this build reads " + std::to_string(kEnvStateVersion) + ")");
-  }
+  Reader r(bytes, "Env.set_state");
+  r.check_header(kMagic, kEnvStateVersion, "Env");
   // A running episode has a fresh judge (the first flip or arrival ends it); an ended one
-  // refuses steps, so its judge is never asked again (metrics keep the verdict). An Env
-  // without a built-in controller (the only one pickled) records no contact agreement.
+  // refuses steps, so its judge is never asked again (metrics keep the verdict).
   experiment::EpisodeState e{
       sim::world_state_from_bytes(env.world(), r.get_text()),
       sim::SuccessJudge(env.config().world.terrain.kind, env.world().layout()),
@@ -184,6 +128,7 @@ EnvState env_state_from_bytes(const Env& env, const std::string& bytes) {
       SensorFrame{},
       experiment::EpisodeStep{},
       0};
+  get_agreement(r, e.agreement);
   e.frame = r.get<SensorFrame>();
   e.last = r.get<experiment::EpisodeStep>();
   e.steps = r.get<long>();
@@ -197,7 +142,23 @@ EnvState env_state_from_bytes(const Env& env, const std::string& bytes) {
   s.episode_seed = r.get<std::uint64_t>();
   s.started = r.get<bool>();
   s.done = r.get<bool>();
-  if (!r.done()) throw InputError("Env.set_state: the state bytes have trailing data");
+  const auto kind = r.get<std::uint8_t>();
+  const EnvState own = env.save_state();  // the agent objects of this Env's kind, overwritten
+  if ((kind == 1) != own.cpg_agent.has_value() || (kind == 2) != own.adaptive_agent.has_value()) {
+    r.fail(
+        "the state is of an Env with another built-in controller (None, \"cpg\" or an adaptive "
+        "one) than this Env's");
+  }
+  if (kind == 1) {
+    s.cpg_agent = own.cpg_agent;
+    get_cpg_agent(r, *s.cpg_agent);
+  }
+  if (kind == 2) {
+    s.adaptive_agent.emplace(*own.adaptive_agent);
+    get_adaptive_run_state(r, *s.adaptive_agent);
+    get_controller(r, s.adaptive_agent->controller());
+  }
+  r.finish();
   return s;
 }
 

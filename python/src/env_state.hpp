@@ -5,8 +5,8 @@
 /// seed) and the built-in controller's state (a copy of the controller).
 /// Restoring it makes the next steps bit-identical to those after the save.
 ///
-/// env_state_to_bytes/from_bytes serialise it for pickle, without the controller (a
-/// controller's episode state has no serial form): an Env with a controller is refused there.
+/// env_state_to_bytes/from_bytes serialise all of it for pickle (state_codec.hpp), the built-in
+/// controller included; the bytes are read back into an Env built with the same arguments.
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,7 +20,7 @@
 namespace neurohex::python {
 
 /// Version of the Env state byte format (bump on any change).
-inline constexpr std::uint32_t kEnvStateVersion = 2;
+inline constexpr std::uint32_t kEnvStateVersion = 3;
 
 struct EnvState {
   explicit EnvState(experiment::EpisodeState e) : episode(std::move(e)) {}

@@ -140,12 +140,9 @@ def test_nrmse_matches_numpy():
                                                   rel=1e-12)
 
 
-@pytest.mark.parametrize("input_filter", [
-    "none",
-    pytest.param("median3", marks=pytest.mark.xfail(
-        strict=True, reason="C++ defect: the model file does not store the median3 filter's "
-        "last samples (reservoir/model_file.cpp), so a loaded model restarts the filter")),
-])
+# pickle stores the complete state (the median3 filter's last samples too); the model file
+# (save/to_json) does not store the filter's samples, so a loaded model restarts the filter.
+@pytest.mark.parametrize("input_filter", ["none", "median3"])
 def test_pickle_round_trip_continues_exactly(input_filter):
     import copy
     import pickle

@@ -31,16 +31,22 @@ def assert_same(a, b):
     assert a[3] == b[3]  # info
 
 
+def walk_onto_the_gap(env):
+    """Steps the built-in controller until the front segment is over the gap (x >= 0)."""
+    front = env.body_names.index("front")
+    steps = 0
+    while env.body_pos[front, 0] < 0.0:
+        env.step()
+        steps += 1
+        assert steps < 2000
+    return steps
+
+
 def test_restore_and_deepcopy_mid_gap_crossing_continue_bit_for_bit():
     # a learning controller (RLS readouts, reservoir states, CPG, reflexes) crossing the gap
     env = neurohex.make("AmosGap-v0", controller="adaptive", seed=1)
     env.reset(seed=1)
-    front = env.body_names.index("front")
-    steps = 0
-    while env.body_pos[front, 0] < 0.0:  # until the front segment is over the gap (x >= 0)
-        env.step()
-        steps += 1
-        assert steps < 2000
+    walk_onto_the_gap(env)
     state = env.get_state()
     twin = copy.deepcopy(env)
     assert twin.controller is not env.controller
@@ -54,6 +60,29 @@ def test_restore_and_deepcopy_mid_gap_crossing_continue_bit_for_bit():
     again = run(env, 50)
     for k in range(3):
         np.testing.assert_array_equal(again[k], reference[k][:50])
+
+
+@pytest.mark.parametrize("controller", ["adaptive", "cpg", "object"])
+def test_pickle_env_with_its_controller_mid_gap_crossing_continues_bit_for_bit(controller):
+    # the unpickled Env resumes where it was (controller included), not as after reset()
+    ctl = (neurohex.Controller(gait="caterpillar", seed=7) if controller == "object"
+           else controller)
+    env = neurohex.make("AmosGap-v0", controller=ctl, seed=1)
+    env.reset(seed=1)
+    walk_onto_the_gap(env)
+    blob = pickle.dumps(env)
+    copies = [pickle.loads(blob), copy.deepcopy(env)]
+    reference = run(env, AFTER)
+    assert reference[3]["distance_m"] > 0.05
+    for other in copies:
+        assert other.seed == 1 and other.info["steps"] == env.info["steps"] - AFTER
+        if controller == "object":
+            assert other.controller is not env.controller
+        assert_same(run(other, AFTER), reference)
+    # the unpickled Env's controller telemetry is where the original's is
+    if controller != "cpg":
+        for key, value in env.controller.telemetry.items():
+            np.testing.assert_array_equal(copies[0].controller.telemetry[key], value)
 
 
 def test_pickle_env_continues_bit_for_bit():
@@ -91,37 +120,94 @@ def test_state_of_another_scene_or_version_is_refused():
     with_ctl.reset()
     with pytest.raises(ValueError, match="controller"):
         gap.set_state(with_ctl.get_state())
-    with pytest.raises(TypeError, match="cannot be pickled"):
-        pickle.dumps(with_ctl)
+    adaptive = neurohex.make("AmosGap-v0", seed=1, controller="adaptive")
+    adaptive.reset()
+    blob = with_ctl._core._state_to_bytes(with_ctl.get_state()._core)
+    with pytest.raises(ValueError, match="another built-in controller"):
+        adaptive._core._state_from_bytes(blob)
+    with pytest.raises(ValueError, match="truncated"):
+        with_ctl._core._state_from_bytes(blob[:-3])
+    with pytest.raises(ValueError, match="trailing data"):
+        with_ctl._core._state_from_bytes(blob + b"x")
+    with pytest.raises(ValueError, match="not a Env state"):
+        with_ctl._core._state_from_bytes(b"NHCTLSTA" + blob[8:])
+    with pytest.raises(ValueError, match="format version"):
+        with_ctl._core._state_from_bytes(blob[:8] + b"\x63\0\0\0" + blob[12:])
+    with pytest.raises(ValueError, match="another memory layout"):
+        with_ctl._core._state_from_bytes(blob[:12] + bytes(8) + blob[20:])
 
 
-def test_controller_deepcopy_and_pickle(tmp_path):
-    env = neurohex.Env(scenario="flat", seed=2, gait="tetrapod", out_of_range="clamp")
+def test_controller_pickle_and_deepcopy_resume_exactly():
+    env = neurohex.Env(scenario="gap", seed=2, gait="caterpillar", out_of_range="clamp")
     obs, _ = env.reset()
-    ctl = neurohex.Controller(gait="tetrapod", seed=5)  # fresh, learning
-    for _ in range(80):
+    ctl = neurohex.Controller(gait="caterpillar", seed=5)  # fresh, learning
+    for _ in range(150):
         obs, *_ = env.step(ctl.step(obs))
-    twin = copy.deepcopy(ctl)
-    obs_list = []
-    for _ in range(40):
-        obs_list.append(obs)
-        obs, *_ = env.step(ctl.step(obs))
-    # the copy continues exactly (the original has moved on: replay its inputs)
-    fresh = copy.deepcopy(twin)
-    a = [twin.step(o) for o in obs_list]
-    b = [fresh.step(o) for o in obs_list]
-    np.testing.assert_array_equal(a, b)
-    # pickle keeps the parameters, gait, learning flag and every forward-model weight: the
-    # unpickled controller equals one loaded from save_weights
-    clone = pickle.loads(pickle.dumps(ctl))
+    copies = [pickle.loads(pickle.dumps(ctl)), copy.deepcopy(ctl), copy.copy(ctl)]
+    # the original and every copy see the same observations: the Env follows the original
+    expected, seen = [], []
+    for _ in range(AFTER):
+        seen.append(obs)
+        action = ctl.step(obs)
+        expected.append(action)
+        obs, _, terminated, truncated, _ = env.step(action)
+        assert not (terminated or truncated)
+    for other in copies:
+        assert other is not ctl and other.gait == "caterpillar" and other.learning
+        assert other.params == ctl.params
+        np.testing.assert_array_equal([other.step(o) for o in seen], expected)
+        for key, value in ctl.telemetry.items():
+            np.testing.assert_array_equal(other.telemetry[key], value)
+
+
+def test_controller_with_trained_weights_pickles_exactly(tmp_path):
+    fresh = neurohex.Controller(gait="tetrapod", seed=3)
+    env = neurohex.Env(scenario="flat", seed=1, gait="tetrapod", out_of_range="clamp")
+    obs, _ = env.reset()
+    for _ in range(100):
+        obs, *_ = env.step(fresh.step(obs))
     path = tmp_path / "w.json"
-    ctl.save_weights(str(path))
-    loaded = neurohex.Controller(gait="tetrapod", weights=str(path), params=ctl.params,
-                                 learning=ctl.learning)
-    assert clone.gait == "tetrapod" and clone.learning == ctl.learning
-    assert clone.params == ctl.params
-    np.testing.assert_array_equal([clone.step(o) for o in obs_list],
-                                  [loaded.step(o) for o in obs_list])
+    fresh.save_weights(str(path))
+    ctl = neurohex.Controller(gait="tetrapod", weights=str(path))  # learning off
+    for _ in range(60):
+        obs, *_ = env.step(ctl.step(obs))
+    clone = pickle.loads(pickle.dumps(ctl))
+    assert not clone.learning
+    seen, expected = [], []
+    for _ in range(100):
+        seen.append(obs)
+        expected.append(ctl.step(obs))
+        obs, *_ = env.step(expected[-1])
+    np.testing.assert_array_equal([clone.step(o) for o in seen], expected)
+    # reset() of the unpickled controller goes back to the start states of the original
+    ctl.reset()
+    clone.reset()
+    np.testing.assert_array_equal([clone.step(o) for o in seen], [ctl.step(o) for o in seen])
+
+
+def unpickle_state(cls, blob):
+    """What pickle.loads does with a pickled object's state."""
+    obj = cls.__new__(cls)
+    obj.__setstate__(blob)
+    return obj
+
+
+def test_controller_and_reservoir_unpickle_refuse_bad_bytes():
+    blob = neurohex.Controller(gait="tetrapod", seed=1).__getstate__()
+    assert isinstance(blob, bytes)
+    with pytest.raises(ValueError, match="truncated"):
+        unpickle_state(neurohex.Controller, blob[:-1])
+    with pytest.raises(ValueError, match="trailing data"):
+        unpickle_state(neurohex.Controller, blob + b"\0")
+    with pytest.raises(ValueError, match="not a Controller state"):
+        unpickle_state(neurohex.Controller, b"NHESNSTA" + blob[8:])
+    with pytest.raises(ValueError, match="another memory layout"):
+        unpickle_state(neurohex.Controller, blob[:12] + bytes(8) + blob[20:])
+    r_blob = neurohex.Reservoir(seed=1, size=5).__getstate__()
+    with pytest.raises(ValueError, match="not a Reservoir state"):
+        unpickle_state(neurohex.Reservoir, blob)
+    with pytest.raises(ValueError, match="format version"):
+        unpickle_state(neurohex.Reservoir, r_blob[:8] + b"\x63\0\0\0" + r_blob[12:])
 
 
 def test_reservoir_pickle_and_deepcopy_still_work():

@@ -14,16 +14,13 @@
 #include "neurohex/experiment/episode.hpp"
 #include "neurohex/experiment/progress.hpp"
 #include "neurohex/experiment/series_log.hpp"
+#include "neurohex/experiment/summary.hpp"
 
 namespace neurohex::experiment {
 
 namespace {
 
 using Json = nlohmann::json;
-
-Json optional_json(const std::optional<double>& v) {
-  return v ? Json(*v) : Json(nullptr);
-}
 
 Json terrain_json(const RunConfig& c, const sim::TerrainLayout& l) {
   const sim::TerrainParams& t = c.world.terrain;
@@ -83,23 +80,14 @@ Json summary_json(const RunConfig& c, const RunResult& r) {
   j["weights"] = c.weights.empty() ? Json(nullptr) : Json(c.weights);
   j["status"] = r.status;
   j["error"] = r.error.empty() ? Json(nullptr) : Json(r.error);
-  j["steps"] = r.steps_done;
   j["steps_requested"] = c.resolved_steps();
-  j["sim_time_s"] = r.sim_time_s;
   j["wall_time_s"] = r.wall_time_s;
   j["realtime_factor"] = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
   j["cpu_time_s"] = r.cpu_time_s;
   j["cpu_realtime_factor"] = r.cpu_time_s > 0 ? r.sim_time_s / r.cpu_time_s : 0.0;
-  j["distance_m"] = m.distance_m;
-  j["lateral_drift_m"] = m.lateral_drift_m;
-  j["heading_change_deg"] = m.heading_change_deg;
-  j["max_roll_deg"] = m.max_roll_deg;
-  j["max_pitch_deg"] = m.max_pitch_deg;
-  j["flipped"] = r.flipped;
-  j["energy_j"] = m.energy_j;
-  j["cost_of_transport"] = optional_json(m.cost_of_transport);
-  j["success"] = r.success ? Json(*r.success) : Json(nullptr);
-  j["success_time_s"] = optional_json(r.success_time_s);
+  // steps, sim_time_s, the walk metrics and the verdict: the list the Python Env's info
+  // shares (summary.hpp)
+  add_outcome_fields({r.steps_done, r.sim_time_s, m, r.flipped, r.success, r.success_time_s}, j);
   j["rear_com_final"] = {{"x_m", m.rear_com_final_m[0]}, {"z_m", m.rear_com_final_m[2]}};
   j["start"] = {{"x_m", r.start.x_m},
                 {"y_m", r.start.y_m},
