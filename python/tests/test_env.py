@@ -5,9 +5,11 @@ import pytest
 
 import neurohex
 
+# summary.json's outcome fields (one list, neurohex.SUMMARY_FIELDS), what an Env adds, and the
+# older names time_s (= sim_time_s) and reached_at_s (= success_time_s)
 INFO_KEYS = {"distance_m", "lateral_drift_m", "heading_change_deg", "max_roll_deg",
-             "max_pitch_deg", "energy_j", "cost_of_transport", "success", "reached_at_s",
-             "flipped", "unstable", "failure", "time_s", "steps"}
+             "max_pitch_deg", "energy_j", "cost_of_transport", "success", "success_time_s",
+             "flipped", "sim_time_s", "steps", "unstable", "failure", "time_s", "reached_at_s"}
 
 
 def test_reset_is_seeded():
