@@ -247,6 +247,12 @@ def test_bad_inputs():
     a[18] = np.inf
     with pytest.raises(ValueError, match="BJ.*not finite"):
         env.step(a)
+    a[18] = 0.0
+    a[4] = np.nan
+    with pytest.raises(ValueError, match=r"action\[4\].*not finite"):
+        env.step(a)
+    with pytest.raises(ValueError, match="dtype"):
+        env.step(np.array(["0.1"] * 19))
 
 
 def test_version():
