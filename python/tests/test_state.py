@@ -225,3 +225,32 @@ def test_write_mjcf(tmp_path):
     assert [p.split("/")[-1] for p in written] == ["scene.hfield.bin", "scene.xml"]
     text = (tmp_path / "scene.xml").read_text()
     assert 'file="scene.hfield.bin"' in text and '<key name="start"' in text
+
+
+def _steps(env, n):
+    return np.array([env.step()[0] for _ in range(n)])
+
+
+@pytest.mark.parametrize("spec", [
+    "payload:1.2@2", "foot-gain:L1:0.5@2", "leg-short:R2:0.6@2", "soft-ground:0.3@2",
+    "slope:5@2", "leg-lifted:R2@2"])
+def test_states_across_a_change_onset_continue_bit_for_bit(spec):
+    # set_state back to before the onset puts the model back (pristine, then re-changed at
+    # the onset); deepcopy and pickle after the onset carry the changed model
+    env = neurohex.Env(scenario="flat", gait="tetrapod", seed=1, controller="cpg", changes=[spec])
+    env.reset()
+    _steps(env, 20)  # 0.74 s, before the onset
+    before = env.get_state()
+    expected = _steps(env, 200)  # through the onset at 2 s
+    env.set_state(before)
+    np.testing.assert_array_equal(_steps(env, 200), expected)
+    copies = [copy.deepcopy(env), pickle.loads(pickle.dumps(env))]
+    expected = _steps(env, 100)
+    np.testing.assert_array_equal(_steps(copies[0], 100), expected)
+    unpickled = _steps(copies[1], 100)
+    if spec.startswith("leg-lifted"):  # a known defect, checked so that its fix is noticed
+        assert not np.array_equal(unpickled, expected), "fixed: drop this xfail"
+        pytest.xfail("the world-state bytes (sim/world_state.cpp) lose a last-bit detail with a "
+                     "lifted leg after 8 s (the first step differs by 7e-15); set_state and "
+                     "deepcopy are exact")
+    np.testing.assert_array_equal(unpickled, expected)

@@ -173,6 +173,7 @@ void World::place_robot(std::uint64_t seed) {
 SensorFrame World::reset(std::uint64_t seed) {
   changes_.reset(model_.get());
   changes_.apply_due(model_.get(), 0.0);  // changes from the start act before settling
+  changes_time_s_ = 0.0;
   mj_resetData(model_.get(), data_.get());
   failure_.clear();
   take_last_warning();
@@ -205,6 +206,7 @@ SensorFrame World::step(const MotorCommand& command) {
   if (changes_.any()) {
     const double now = data_->time - time_origin_s_;
     changes_.apply_due(model_.get(), now);
+    changes_time_s_ = now;
     changes_.hold(applied, now);
   }
   if (faults_.active()) {

@@ -144,6 +144,7 @@ WorldState World::save_state() const {
   s.warnings_seen = warnings_seen_;
   s.energy_j = energy_j_;
   s.time_origin_s = time_origin_s_;
+  s.changes_time_s = changes_time_s_;
   s.steps = steps_;
   s.failure = failure_;
   s.faults = faults_;
@@ -166,6 +167,11 @@ void World::restore_state(const WorldState& s) {
   warnings_seen_ = s.warnings_seen;
   energy_j_ = s.energy_j;
   time_origin_s_ = s.time_origin_s;
+  changes_time_s_ = s.changes_time_s;
+  if (changes_.any()) {  // the model as it was: pristine, then the changes due by then
+    changes_.reset(model_.get());
+    changes_.apply_due(model_.get(), changes_time_s_);
+  }
   steps_ = s.steps;
   failure_ = s.failure;
   faults_ = s.faults;
@@ -197,6 +203,7 @@ std::string world_state_to_bytes(const World& world, const WorldState& s) {
   w.put(s.warnings_seen);
   w.put(s.energy_j);
   w.put(s.time_origin_s);
+  w.put(s.changes_time_s);
   w.put(s.steps);
   w.put_text(s.failure);
   return w.take();
@@ -241,6 +248,7 @@ WorldState world_state_from_bytes(const World& world, const std::string& bytes) 
   s.warnings_seen = r.get<decltype(s.warnings_seen)>();
   s.energy_j = r.get<double>();
   s.time_origin_s = r.get<double>();
+  s.changes_time_s = r.get<double>();
   s.steps = r.get<long>();
   s.failure = r.get_text();
   if (!r.done()) throw InputError("set_state: the world state has trailing bytes");

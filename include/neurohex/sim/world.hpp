@@ -217,6 +217,7 @@ class World {
   std::string failure_;
   FaultInjector faults_;
   ChangeSet changes_;
+  double changes_time_s_ = 0.0;  ///< time of the last ChangeSet::apply_due (save/restore)
 };
 
 }  // namespace neurohex::sim

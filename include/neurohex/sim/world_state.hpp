@@ -5,7 +5,8 @@
 ///
 /// That is the whole mjData (mj_copyData), the height field drawn at reset, and the World's
 /// own state: sensor-noise generator, servo targets, foot-force sums, warning counters,
-/// energy, step count, failure, fault injector, start pose. A state belongs to one scene: it
+/// energy, step count, failure, fault injector, start pose, and which body, sensor and ground
+/// changes are in force (the model is put back into them). A state belongs to one scene: it
 /// carries a fingerprint of the MJCF text and of the MuJoCo version, and restore_state()
 /// refuses a state of another scene (InputError naming both).
 ///
@@ -24,7 +25,7 @@
 namespace neurohex::sim {
 
 /// Version of the WorldState byte format (bump on any change).
-inline constexpr std::uint32_t kWorldStateVersion = 1;
+inline constexpr std::uint32_t kWorldStateVersion = 2;
 
 struct WorldState {
   std::uint64_t scene_fingerprint = 0;  ///< FNV-1a of the MJCF text and the MuJoCo version
@@ -39,6 +40,9 @@ struct WorldState {
   std::array<int, mjNWARNING> warnings_seen{};
   double energy_j = 0.0;
   double time_origin_s = 0.0;
+  /// The time of the last application of the body, sensor and ground changes (changes.hpp):
+  /// restoring puts the model back into the changes in force then.
+  double changes_time_s = 0.0;
   long steps = 0;
   std::string failure;
   FaultInjector faults;
