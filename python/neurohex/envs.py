@@ -272,7 +272,8 @@ class Env(_Base):
               "frame": None if self._frame is None else self._frame.copy(),
               "np_random": None if self._np_random is None
               else copy.deepcopy(self._np_random.bit_generator.state),
-              "np_random_seed": self._np_random_seed}
+              "np_random_seed": self._np_random_seed,
+              "changes": [c["spec"] for c in self._core.changes]}
         return EnvState(self._core._get_state(), py)
 
     def set_state(self, state):
@@ -286,6 +287,10 @@ class Env(_Base):
         if state.version != _core.__version__:
             raise ValueError(f"Env.set_state: the state is of neurohex {state.version}, this is "
                              f"{_core.__version__}")
+        mine = [c["spec"] for c in self._core.changes]
+        if state._py.get("changes", []) != mine:
+            raise ValueError(f"Env.set_state: the state is of an Env with the changes "
+                             f"{state._py.get('changes', [])}, this Env has {mine}")
         self._core._set_state(state._core)
         py = state._py
         self._steps, self._done = py["steps"], py["done"]

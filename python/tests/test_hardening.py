@@ -26,7 +26,7 @@ def test_reservoir_refuses_non_finite_inputs_and_targets(bad):
     # the network is unchanged and still usable: it steps on as a twin that saw no bad value
     assert r.step(0.2) == twin.step(0.2)
     assert math.isfinite(r.step(0.3))
-    pickle.dumps(r)  # its state is finite (pickling checks every number)
+    np.testing.assert_array_equal(pickle.loads(pickle.dumps(r)).state, r.state)  # still whole
 
 
 def test_nrmse_refuses_non_finite_data_and_a_constant_target():

@@ -254,3 +254,12 @@ def test_states_across_a_change_onset_continue_bit_for_bit(spec):
                      "lifted leg after 8 s (the first step differs by 7e-15); set_state and "
                      "deepcopy are exact")
     np.testing.assert_array_equal(unpickled, expected)
+
+
+def test_state_with_other_changes_is_refused():
+    changed = neurohex.Env(changes=["payload:1.2@2"])
+    changed.reset()
+    plain = neurohex.Env()
+    plain.reset()
+    with pytest.raises(ValueError, match=r"changes \['payload:1.2@2'\], this Env has \[\]"):
+        plain.set_state(changed.get_state())
