@@ -133,7 +133,7 @@ def test_bad_changes_give_the_cli_messages(cli, spec, scenario):
     assert spec in expected and tail.strip() and tail in expected, (message, expected)
 
 
-def test_changes_refused_as_a_whole(cli):
+def test_changes_refused_as_a_whole():
     with pytest.raises(ValueError, match="foot-gain"):  # two of a kind on one leg
         neurohex.Env(changes=["foot-gain:L1:0.5", "foot-gain:L1:0.7@3"])
     with pytest.raises(ValueError, match="after the run's end"):
