@@ -99,6 +99,11 @@ struct WithRetired {
   }
 };
 
+struct OuterOfRetired {
+  WithRetired inner;
+  NEUROHEX_FIELDS(inner)
+};
+
 TEST(Config, FieldsMacroListsEveryFieldUnderItsName) {
   WithRetired w;
   std::vector<std::string> names;
@@ -120,10 +125,7 @@ TEST(Config, RetiredKeyNamesItsReplacement) {
     EXPECT_EQ(std::string(e.what()),
               "t.yaml: 'length' is a key of an earlier version; it was replaced by size (neurons)");
   }
-  struct Outer {
-    WithRetired inner;
-    NEUROHEX_FIELDS(inner)
-  } outer;
+  OuterOfRetired outer;
   try {
     load_params(YAML::Load("inner: {length: 7}"), "t.yaml", outer);
     FAIL() << "a retired nested key was accepted";
