@@ -4,7 +4,9 @@ import statistics
 
 from common import args, plt, read_rows, save
 
-SWEEPS = [("spectral_radius", "spectral radius ρ (N = 30)"), ("size", "reservoir size N (ρ = 0.95)")]
+SWEEPS = [("spectral_radius", "spectral radius ρ (N = 30, leak 0.9)"),
+          ("size", "reservoir size N (ρ = 0.95, leak 0.3)")]
+IP_CURVES = (("off", "o-", "IP off"), ("on", "s--", "IP Gaussian σ 0.05, first half"))
 
 
 def quartiles(values):
@@ -20,7 +22,7 @@ def main():
     rows = read_rows(csv_path)
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     for ax, (sweep, label) in zip(axes, SWEEPS):
-        for ip, style in (("off", "o-"), ("weibull", "s--")):
+        for ip, style, name in IP_CURVES:
             pts = {}
             for r in rows:
                 if r["sweep"] == sweep and r["ip"] == ip:
@@ -29,7 +31,7 @@ def main():
             if not xs:
                 continue
             q = [quartiles(pts[x]) for x in xs]
-            ax.plot(xs, [m for _, m, _ in q], style, label=f"IP {ip} (median)")
+            ax.plot(xs, [m for _, m, _ in q], style, label=f"{name} (median)")
             ax.fill_between(xs, [lo for lo, _, _ in q], [hi for _, _, hi in q], alpha=0.2)
         ax.set_xlabel(label)
         ax.set_ylabel("held-out NRMSE (RMSE / std of target)")

@@ -93,14 +93,26 @@ struct Judge {
   }
 
   void weights_converge() {
-    const double share =
-        r.train.weight_log ? weights_moved_share(*r.train.weight_log, t.tail_fraction) : kNaN;
+    const auto share_of = [&](const TrainSummary& train) {
+      return train.weight_log ? weights_moved_share(*train.weight_log, t.tail_fraction) : kNaN;
+    };
+    const double share = share_of(r.fig4);
+    const double robot = share_of(r.train);
+    const double fm = worst_train_nrmse(r.fig4);
+    const auto& rls = s.figures.fig4_rls;
+    std::string measured =
+        std::isnan(share)
+            ? "not measured"
+            : fmt::format(
+                  "RLS λ {:g}, β {:g}: the last 10 % of each gait moves {:.0f} % of its "
+                  "total change (worst gait; converged = ≤ {:.0f} %)",
+                  rls.forgetting, rls.beta, 100.0 * share, 100.0 * t.converged_share);
+    if (!std::isnan(share) && !std::isnan(fm))
+      measured += fmt::format(", its models' worst NRMSE {:.3f}", fm);
+    if (!std::isnan(robot))
+      measured += fmt::format("; the training of the robot's weights: {:.0f} %", 100.0 * robot);
     out.push_back(
-        {"readout weights converge within 2500 steps per gait", "converge (Fig. 4)",
-         std::isnan(share)
-             ? "not measured"
-             : fmt::format("last 10 % of each gait moves {:.0f} % of its total change (worst gait)",
-                           100.0 * share),
+        {"readout weights converge within 2500 steps per gait", "converge (Fig. 4)", measured,
          std::isnan(share) ? Verdict::NotApplicable : verdict(share <= t.converged_share)});
   }
 

@@ -22,7 +22,7 @@ std::string fig3_csv(const std::vector<Fig3Point>& points) {
   std::string csv = "sweep,value,ip,trial,nrmse,mse\n";
   for (const auto& p : points)
     csv += fmt::format("{},{},{},{},{:.6g},{:.6g}\n", fig3_sweep_name(p.sweep), p.value,
-                       p.ip ? "weibull" : "off", p.trial, p.nrmse, p.mse);
+                       p.ip ? "on" : "off", p.trial, p.nrmse, p.mse);
   return csv;
 }
 
@@ -82,22 +82,25 @@ std::string run_rows_csv(const std::vector<RunRow>& rows) {
 
 std::vector<Figure> figures_of(const Results& r) {
   std::vector<Figure> f;
-  if (r.train.weight_log)
-    f.push_back({"fig4_weights", "fig4", experiment::weight_log_csv(*r.train.weight_log),
+  if (r.fig4.weight_log)
+    f.push_back({"fig4_weights", "fig4", experiment::weight_log_csv(*r.fig4.weight_log),
                  "Fig. 4: the readout weights of R1 during sequential training (wave, tetrapod, "
-                 "caterpillar), one panel per output."});
+                 "caterpillar), one panel per output; RLS without forgetting (λ 1) and a weak "
+                 "prior (β 10⁻⁸), the report's Fig. 4 setting (Settings)."});
   f.push_back({"fig5_prediction", "fig5", fig5_csv(r.fig5),
                "Fig. 5: R1's CTr efference copy (input), preprocessed foot signal (target) and the "
                "forward model's prediction on flat ground, learning off, per gait."});
   if (!r.fig3_real.empty())
     f.push_back({"fig3_real", "fig3", fig3_csv(r.fig3_real),
                  "Fig. 3 (real AMOS-II data, R1, tetrapod): held-out NRMSE vs spectral radius (N = "
-                 "30) and vs reservoir size (SR 0.95), with Weibull IP and without; median and "
-                 "quartiles over the trials."});
+                 "30, leak 0.9) and vs reservoir size (SR 0.95, leak 0.3), with the narrow "
+                 "Gaussian IP and without; median and quartiles over the trials (Settings)."});
   if (!r.fig3_sim.empty())
-    f.push_back({"fig3_sim", "fig3", fig3_csv(r.fig3_sim),
-                 "Fig. 3 (simulated R1 leg, tetrapod on flat ground, this project's MuJoCo robot): "
-                 "held-out NRMSE vs spectral radius and reservoir size, with and without IP."});
+    f.push_back(
+        {"fig3_sim", "fig3", fig3_csv(r.fig3_sim),
+         "Fig. 3 (simulated R1 leg, tetrapod on flat ground, this project's MuJoCo robot): "
+         "held-out NRMSE vs spectral radius and reservoir size, with and without IP (the same "
+         "settings as on the real data)."});
   f.push_back({"fig6_gap", "fig6", fig6_csv(r.fig6),
                fmt::format("Fig. 6: the 0.15 m gap with the caterpillar gait, seed 1 (crossed: "
                            "{}): R1's error, A and A_prev; the BJ command and angle; R1's TC, CTr "

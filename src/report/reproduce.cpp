@@ -50,9 +50,7 @@ void run_stages(const ReproduceOptions& o, const StageContext& ctx, Results& r) 
     r.train = read_training_files(o.weights);
     progress_line(o.progress, "using the weights " + r.weights);
   }
-  if (!r.train.weight_log)
-    r.notes.push_back(
-        fmt::format("Fig. 4 skipped: {}.weights.csv not found (train writes it)", r.weights));
+  r.fig4 = fig4_training(ctx);
   progress_line(o.progress, "Fig. 5: flat runs per gait");
   std::vector<double> sim_in, sim_tg;
   r.fig5 = fig5_traces(r.weights, ctx, sim_in, sim_tg);

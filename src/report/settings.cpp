@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "neurohex/control/forward_model.hpp"
 #include "neurohex/report/claims.hpp"
 
 namespace neurohex::report {
@@ -20,7 +21,6 @@ void quick(ReproduceSettings& s) {
   s.fig3_trials = 3;
   s.fig3_radii = {0.1, 0.3, 0.5, 0.7, 0.95, 1.1, 1.3, 1.5};
   s.fig3_sizes = {10, 20, 30, 50, 70, 100};
-  s.fig3_sim_steps = 2000;
   s.table_seeds = 2;
   s.matrix_seeds = 1;
   s.limit_seeds = 1;
@@ -45,6 +45,18 @@ void smoke(ReproduceSettings& s) {
 }
 
 }  // namespace
+
+FigureSettings FigureSettings::paper_claims() {
+  FigureSettings f;
+  f.size_sweep = control::robot_esn_params();
+  f.ip.rule = reservoir::IpRule::Gaussian;
+  f.ip.gaussian_std = 0.05;  // [choose] IP study, docs/reservoir.md
+  f.ip.eta = 2e-3;           // [choose] matched to σ: 5e-3 overshoots, 5e-4 does not converge
+  f.ip.schedule = reservoir::IpSchedule::WarmupFirst;
+  f.fig4_rls.forgetting = 1.0;  // [choose] convergence study, docs/reservoir.md
+  f.fig4_rls.beta = 1e-8;
+  return f;
+}
 
 ReproduceSettings ReproduceSettings::for_mode(ReproduceMode mode) {
   ReproduceSettings s;

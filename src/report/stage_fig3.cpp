@@ -27,18 +27,26 @@ double held_out_mse(const reservoir::SplitResult& r, const std::vector<double>& 
                                : s / static_cast<double>(r.predictions.size());
 }
 
-reservoir::EsnParams point_params(const Fig3Point& p) {
+}  // namespace
+
+reservoir::EsnParams fig3_point_params(const Fig3Point& p, const FigureSettings& f,
+                                       std::size_t train_steps) {
   reservoir::EsnParams e;
   if (p.sweep == Fig3Sweep::SpectralRadius) {
+    e = f.radius_sweep;
     e.reservoir.spectral_radius = p.value;
   } else {
+    e = f.size_sweep;
     e.reservoir.size = static_cast<int>(p.value);
   }
-  e.ip.rule = p.ip ? reservoir::IpRule::Weibull : reservoir::IpRule::Off;
+  if (p.ip) {
+    e.ip = f.ip;
+    e.ip.warmup_steps = std::llround(static_cast<double>(train_steps) * f.ip_warmup_share);
+  } else {
+    e.ip.rule = reservoir::IpRule::Off;
+  }
   return e;
 }
-
-}  // namespace
 
 const char* fig3_sweep_name(Fig3Sweep sweep) {
   return sweep == Fig3Sweep::SpectralRadius ? "spectral_radius" : "size";
@@ -63,10 +71,12 @@ std::vector<Fig3Point> fig3_sweeps(const std::vector<double>& input,
         points.push_back({Fig3Sweep::Size, static_cast<double>(n), ip, t});
     }
   }
+  const std::size_t train_steps = reservoir::train_length(input.size(), kTrainFraction);
   experiment::parallel_for(points.size(), threads, [&](std::size_t i) {
     Fig3Point& p = points[i];
-    const auto r = reservoir::evaluate_split(
-        point_params(p), static_cast<std::uint64_t>(p.trial) + 1, input, target, kTrainFraction);
+    const auto r = reservoir::evaluate_split(fig3_point_params(p, settings.figures, train_steps),
+                                             static_cast<std::uint64_t>(p.trial) + 1, input, target,
+                                             kTrainFraction);
     p.nrmse = r.nrmse;
     p.mse = held_out_mse(r, target);
   });

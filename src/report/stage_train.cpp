@@ -39,13 +39,18 @@ std::vector<std::array<double, kLegCount>> nrmse_of_log(const nlohmann::json& lo
   return table;
 }
 
+experiment::TrainConfig train_config(const ReproduceSettings& s) {
+  experiment::TrainConfig t;
+  t.steps_per_gait = s.train_steps_per_gait;
+  t.eval_steps = s.train_eval_steps;
+  t.transition_steps = s.train_transition_steps;
+  return t;
+}
+
 }  // namespace
 
 std::string train_weights(const StageContext& ctx, TrainSummary& train) {
-  experiment::TrainConfig t;
-  t.steps_per_gait = ctx.settings.train_steps_per_gait;
-  t.eval_steps = ctx.settings.train_eval_steps;
-  t.transition_steps = ctx.settings.train_transition_steps;
+  const experiment::TrainConfig t = train_config(ctx.settings);
   progress_line(ctx.progress, "training the forward models (gated protocol)");
   auto result = experiment::train_forward_models(t, false);
   const std::string weights = (ctx.out / "weights.json").string();
@@ -53,6 +58,19 @@ std::string train_weights(const StageContext& ctx, TrainSummary& train) {
   train.nrmse = result.nrmse;
   train.weight_log = std::move(result.weight_log);
   return weights;
+}
+
+TrainSummary fig4_training(const StageContext& ctx) {
+  experiment::TrainConfig t = train_config(ctx.settings);
+  t.controller.forward_model.esn.rls = ctx.settings.figures.fig4_rls;
+  const auto& rls = t.controller.forward_model.esn.rls;
+  progress_line(ctx.progress, fmt::format("Fig. 4: training with RLS forgetting {:g}, beta {:g}",
+                                          rls.forgetting, rls.beta));
+  auto result = experiment::train_forward_models(t, false);
+  TrainSummary s;
+  s.nrmse = result.nrmse;
+  s.weight_log = std::move(result.weight_log);
+  return s;
 }
 
 TrainSummary read_training_files(const std::string& weights) {

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <string>
 
+#include "neurohex/control/forward_model.hpp"
 #include "neurohex/report/claims.hpp"
+#include "neurohex/report/stages.hpp"
 
 namespace {
 
@@ -104,14 +106,73 @@ experiment::WeightLog weight_log(double at_tail) {
 TEST(Claims, WeightsConvergeWhenTheLastTenthMovesLittle) {
   report::Results r;
   EXPECT_EQ(verdict_of(r, "readout weights converge"), Verdict::NotApplicable);
-  r.train.weight_log = weight_log(0.9);  // the last 10 % moves 10 % of the total
-  EXPECT_NEAR(report::weights_moved_share(*r.train.weight_log, 0.1), 0.1, 1e-12);
+  r.fig4.weight_log = weight_log(0.9);  // the last 10 % moves 10 % of the total
+  EXPECT_NEAR(report::weights_moved_share(*r.fig4.weight_log, 0.1), 0.1, 1e-12);
   EXPECT_EQ(verdict_of(r, "readout weights converge"), Verdict::Yes);
-  r.train.weight_log = weight_log(0.89);
+  r.fig4.weight_log = weight_log(0.89);
   EXPECT_EQ(verdict_of(r, "readout weights converge"), Verdict::No);
-  r.train.weight_log->samples.resize(18);  // 9 samples per row: too few to judge
-  EXPECT_TRUE(std::isnan(report::weights_moved_share(*r.train.weight_log, 0.1)));
+  r.fig4.weight_log->samples.resize(18);  // 9 samples per row: too few to judge
+  EXPECT_TRUE(std::isnan(report::weights_moved_share(*r.fig4.weight_log, 0.1)));
   EXPECT_EQ(verdict_of(r, "readout weights converge"), Verdict::NotApplicable);
+}
+
+/// The text of the one claim whose text starts with `prefix` (empty when none).
+std::string measured_of(const report::Results& r, const std::string& prefix) {
+  for (const auto& c : report::evaluate_claims(r, kSettings))
+    if (c.claim.rfind(prefix, 0) == 0) return c.measured;
+  return {};
+}
+
+TEST(Claims, Fig4IsJudgedOnTheReportsOwnTrainingNotOnTheRobotsWeights) {
+  report::Results r;
+  r.train.weight_log = weight_log(0.0);  // the robot's training: the last 10 % moves all of it
+  EXPECT_EQ(verdict_of(r, "readout weights converge"), Verdict::NotApplicable);
+  r.fig4.weight_log = weight_log(0.9);
+  std::array<double, kLegCount> legs{};
+  legs.fill(0.2);
+  r.fig4.nrmse = {legs, legs, legs};
+  EXPECT_EQ(verdict_of(r, "readout weights converge"), Verdict::Yes);
+  const std::string m = measured_of(r, "readout weights converge");
+  EXPECT_NE(m.find("RLS λ 1, β 1e-08"), std::string::npos) << m;
+  EXPECT_NE(m.find("moves 10 %"), std::string::npos) << m;
+  EXPECT_NE(m.find("converged = ≤ 10 %"), std::string::npos) << m;
+  EXPECT_NE(m.find("worst NRMSE 0.200"), std::string::npos) << m;
+  EXPECT_NE(m.find("the robot's weights: 100 %"), std::string::npos) << m;
+  r.fig4 = r.train;  // the robot's log in the report's place would fail the claim
+  EXPECT_EQ(verdict_of(r, "readout weights converge"), Verdict::No);
+}
+
+TEST(FigureSettings, EachFigureUsesTheStudiesSetting) {
+  const auto& f = kSettings.figures;
+  // Fig. 3a: the library's reservoir (Table I) with the narrow Gaussian IP first.
+  report::Fig3Point sr{report::Fig3Sweep::SpectralRadius, 1.3, true, 0, 0.0, 0.0};
+  auto e = report::fig3_point_params(sr, f, 3200);
+  EXPECT_DOUBLE_EQ(e.reservoir.spectral_radius, 1.3);
+  EXPECT_EQ(e.reservoir.size, 30);
+  EXPECT_DOUBLE_EQ(e.reservoir.leak, 0.9);
+  EXPECT_EQ(e.ip.rule, reservoir::IpRule::Gaussian);
+  EXPECT_DOUBLE_EQ(e.ip.gaussian_std, 0.05);
+  EXPECT_DOUBLE_EQ(e.ip.eta, 2e-3);
+  EXPECT_EQ(e.ip.schedule, reservoir::IpSchedule::WarmupFirst);
+  EXPECT_EQ(e.ip.warmup_steps, 1600);  // half of the training part
+  EXPECT_EQ(report::fig3_point_params(sr, f, 1999).ip.warmup_steps, 1000);
+  EXPECT_NO_THROW(e.validate("fig3"));
+  sr.ip = false;
+  EXPECT_EQ(report::fig3_point_params(sr, f, 3200).ip.rule, reservoir::IpRule::Off);
+  // Fig. 3b: the robot's forward-model reservoir (leak 0.3) at the point's size.
+  report::Fig3Point n{report::Fig3Sweep::Size, 100, false, 0, 0.0, 0.0};
+  e = report::fig3_point_params(n, f, 3200);
+  EXPECT_EQ(e.reservoir.size, 100);
+  EXPECT_DOUBLE_EQ(e.reservoir.leak, 0.3);
+  EXPECT_DOUBLE_EQ(e.reservoir.spectral_radius, 0.95);
+  EXPECT_EQ(e.ip.rule, reservoir::IpRule::Off);
+  // Fig. 4: no forgetting, a weak prior; the robot's own default stays λ 0.99.
+  EXPECT_DOUBLE_EQ(f.fig4_rls.forgetting, 1.0);
+  EXPECT_DOUBLE_EQ(f.fig4_rls.beta, 1e-8);
+  EXPECT_DOUBLE_EQ(control::robot_esn_params().rls.forgetting, 0.99);
+  // The real and the simulated recordings are equally long (the IP share is the same).
+  for (const auto mode : {report::ReproduceMode::Quick, report::ReproduceMode::Full})
+    EXPECT_EQ(report::ReproduceSettings::for_mode(mode).fig3_sim_steps, 4000);
 }
 
 /// One trial per point: `sr(v, ip)` for each quick radius, `size(n)` for each quick size.

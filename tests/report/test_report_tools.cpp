@@ -111,3 +111,22 @@ TEST(ReportMarkdown, TablesCountSuccessesPerCell) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ReportMarkdown, SettingsSectionNamesEachFiguresSettingAndTheThresholds) {
+  const auto s = report::ReproduceSettings::for_mode(report::ReproduceMode::Quick);
+  report::ClaimThresholds t;
+  std::string text = report::settings_section(s, t);
+  for (const char* part :
+       {"| Fig. 3a", "N 30, leak 0.9", "σ 0.05, η 0.002", "first 50 % of the training part",
+        "| Fig. 3b", "leak 0.3 (the robot's forward models)", "| Fig. 4",
+        "RLS forgetting λ 1, ρ(0) = I/β with β 1e-08", "spread by ≤ 0.05", "NRMSE(N = 100) + 0.02",
+        "by ≤ 10 % of its total", "worst NRMSE ≤ 0.25"})
+    EXPECT_NE(text.find(part), std::string::npos) << part << "\n" << text;
+  t.flat_spread = 0.07;  // the text follows the thresholds
+  text = report::settings_section(s, t);
+  EXPECT_NE(text.find("spread by ≤ 0.07"), std::string::npos);
+}
+
+}  // namespace

@@ -19,6 +19,9 @@ struct ReportRun {
 std::string ablation_table(const Results& results);
 std::string matrix_table(const Results& results);
 std::string limits_table(const Results& results);
+/// The "Settings" section: which forward-model setting each of Fig. 3a, 3b and 4 uses and why,
+/// and the claims' thresholds.
+std::string settings_section(const ReproduceSettings& settings, const ClaimThresholds& thresholds);
 
 /// The whole report.md.
 std::string render_report(const Results& results, const ReproduceSettings& settings,

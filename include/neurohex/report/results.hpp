@@ -37,7 +37,7 @@ const char* fig3_sweep_name(Fig3Sweep sweep);
 struct Fig3Point {
   Fig3Sweep sweep = Fig3Sweep::SpectralRadius;
   double value = 0.0;
-  bool ip = false;  ///< Weibull IP (else IP off)
+  bool ip = false;  ///< the figure's IP (FigureSettings::ip), else IP off
   int trial = 0;    ///< the network seed is trial + 1
   double nrmse = 0.0;
   double mse = 0.0;
@@ -96,7 +96,10 @@ struct LimitRow {
 
 struct Results {
   std::string weights;  ///< the forward models used
-  TrainSummary train;
+  TrainSummary train;   ///< the training of those models (the robot's RLS defaults)
+  /// Fig. 4: the sequential training with the report's converging RLS (FigureSettings::fig4_rls);
+  /// its models are scored but not used by the scenario runs.
+  TrainSummary fig4;
   std::vector<Fig3Point> fig3_real, fig3_sim;  ///< empty = not run
   std::vector<Fig5Trace> fig5;
   Fig6Trace fig6;

@@ -23,11 +23,19 @@ struct StageContext {
 /// Trains the forward models into out/weights.json (in memory: the scores and R1's weight
 /// trajectory) and returns the weights path.
 std::string train_weights(const StageContext& ctx, TrainSummary& train);
+/// Fig. 4: the same training protocol with the report's RLS (FigureSettings::fig4_rls), in
+/// memory only: R1's weight trajectory and the scores of its models.
+TrainSummary fig4_training(const StageContext& ctx);
 /// The scores and weight trajectory saved next to `weights` by an earlier training (the
 /// `.log.json` and `.weights.csv` files); parts that are absent stay empty. InputError for a
 /// file that does not parse.
 TrainSummary read_training_files(const std::string& weights);
 
+/// The network of one Fig. 3 point: the sweep's base reservoir (FigureSettings::radius_sweep or
+/// size_sweep) at the point's radius or size, with the figure's IP adapting alone on
+/// `ip_warmup_share` of the `train_steps`, or IP off.
+reservoir::EsnParams fig3_point_params(const Fig3Point& point, const FigureSettings& figures,
+                                       std::size_t train_steps);
 /// Fig. 3: both sweeps on (input, target), trained on the first 80 % and scored on the rest.
 std::vector<Fig3Point> fig3_sweeps(const std::vector<double>& input,
                                    const std::vector<double>& target,
