@@ -199,7 +199,7 @@ void Controller::run_forward_models(const SensorFrame& frame, const cpg::CpgOutp
     leg.fm = models_[i].step(leg.efference, leg.stance, frame.foot_contact[i], output_);
     if (params_.gate.enabled) gate_learning(i);
     error_integrator_step(params_.integrator, state_.drives[i],
-                          {leg.stance, leg.fm.filtered_error, out.mi});
+                          {leg.stance, leg.fm.filtered_error, out.mi, leg.fm.target});
     leg.drive = state_.drives[i].drive;
     leg.drive_prev = state_.drives[i].drive_prev;
     leg.elevation = state_.drives[i].elevation;

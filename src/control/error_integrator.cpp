@@ -31,12 +31,15 @@ bool signals_hit(const ErrorIntegratorParams& p, double e) {
   return p.elevation_rule == ElevationRule::Reference ? e < p.elevation_threshold : e < 0.0;
 }
 
-void swing_step(const ErrorIntegratorParams& p, ErrorIntegratorState& s, double e) {
+void swing_step(const ErrorIntegratorParams& p, ErrorIntegratorState& s, double e, double d) {
   if (s.was_stance) {
     s.drive_prev = s.drive;
     s.drive = s.integral = s.derivative = 0.0;
+    s.unloaded = false;
   }
-  s.elevation = signals_hit(p, e) ? s.elevation + std::abs(e) : 0.0;
+  s.unloaded = s.unloaded || d > p.unload_level;
+  const bool counts = !p.elevation_after_unload || s.unloaded;
+  s.elevation = counts && signals_hit(p, e) ? s.elevation + std::abs(e) : 0.0;
 }
 }  // namespace
 
@@ -51,6 +54,7 @@ void ErrorIntegratorParams::validate(std::string_view where) const {
   require_in(where, "ki_base", ki_base, 0.0, 1e6);
   require_in(where, "gain_mi_exponent", gain_mi_exponent, 0.0, 100.0);
   require_in(where, "elevation_threshold", elevation_threshold, -2.0, 2.0);
+  require_in(where, "unload_level", unload_level, -1.0, 1.0);
   require_at_least(where, "warmup_steps", warmup_steps, 0);
 }
 
@@ -71,7 +75,7 @@ void error_integrator_step(const ErrorIntegratorParams& params, ErrorIntegratorS
   if (stance) {
     stance_step(params, state, filtered_error, in.mi);
   } else {
-    swing_step(params, state, filtered_error);
+    swing_step(params, state, filtered_error, in.target);
   }
   state.last_error = filtered_error;
   state.was_stance = stance;

@@ -51,6 +51,35 @@ TEST(ErrorIntegrator, NegativeOnlyElevationIgnoresSmallPositiveErrors) {
   EXPECT_NEAR(s.elevation, 0.72, 1e-12);  // the [ref] rule's false trigger docs/model.md warns of
 }
 
+TEST(ErrorIntegrator, ElevationAfterUnloadIgnoresALegStillCarryingLoad) {
+  auto p = no_warmup();
+  p.elevation_after_unload = true;
+  ReflexParams rp;
+  ErrorIntegratorState s;
+  error_integrator_step(p, s, {true, -0.4, 0.04, -1.0});  // stance: a negative error carried in
+  // Swing with the foot still loaded (d = −0.9): nothing accumulates, however long.
+  for (int i = 0; i < 8; ++i) error_integrator_step(p, s, {false, -0.4, 0.04, -0.9});
+  EXPECT_EQ(s.elevation, 0.0);
+  EXPECT_FALSE(leg_reflex(rp, Leg::R2, s).elevate);
+  // Once the foot has unloaded (d just above the level), a negative error counts again, even
+  // when the foot is loaded again (it hit something).
+  error_integrator_step(p, s, {false, -0.4, 0.04, p.unload_level + 1e-9});
+  EXPECT_DOUBLE_EQ(s.elevation, 0.4);
+  error_integrator_step(p, s, {false, -0.4, 0.04, -1.0});
+  EXPECT_GT(s.elevation, rp.elevation_trigger);
+  EXPECT_TRUE(leg_reflex(rp, Leg::R2, s).elevate);
+  // A new swing starts "still loaded" again; d exactly at the level is not unloaded.
+  error_integrator_step(p, s, {true, -0.4, 0.04, -1.0});
+  for (int i = 0; i < 3; ++i) error_integrator_step(p, s, {false, -0.4, 0.04, p.unload_level});
+  EXPECT_EQ(s.elevation, 0.0);
+  // Off (the default): the same loaded swing elevates.
+  p.elevation_after_unload = false;
+  ErrorIntegratorState off;
+  error_integrator_step(p, off, {true, -0.4, 0.04, -1.0});
+  for (int i = 0; i < 2; ++i) error_integrator_step(p, off, {false, -0.4, 0.04, -0.9});
+  EXPECT_TRUE(leg_reflex(rp, Leg::R2, off).elevate);
+}
+
 TEST(ErrorIntegrator, HitInSwingElevatesAndStanceResets) {
   const auto p = no_warmup();
   ReflexParams rp;

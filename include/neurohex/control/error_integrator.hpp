@@ -36,6 +36,13 @@ struct ErrorIntegratorParams {
   double gain_mi_exponent = 11.0;     ///< g [ref]
   double elevation_threshold = 0.35;  ///< θ_e of the Reference rule [ref]
   ElevationRule elevation_rule = ElevationRule::NegativeOnly;  ///< chosen by measurement
+  /// E accumulates only once the foot signal d has risen above `unload_level` in this swing: a
+  /// leg still carrying load at swing onset has not hit anything yet. Off = the [ref] rule. At
+  /// the gap most elevations fire in the first 1–3 swing steps of a middle leg that still bears
+  /// the body (the stance's error, carried by the slow filter ē, passes the trigger) [choose,
+  /// measured in docs/results.md; off by default until the lead decides].
+  bool elevation_after_unload = false;
+  double unload_level = 0.0;  ///< d above this = unloaded (d: −1 loaded, +1 free) [choose]
   int warmup_steps = 300;  ///< ≈ 11 s at 27 Hz, several gait periods [choose; ref 1000 at 10 Hz]
 
   void validate(std::string_view where) const;
@@ -49,6 +56,8 @@ struct ErrorIntegratorParams {
     v("gain_mi_exponent", gain_mi_exponent);
     v("elevation_threshold", elevation_threshold);
     v("elevation_rule", elevation_rule);
+    v("elevation_after_unload", elevation_after_unload);
+    v("unload_level", unload_level);
     v("warmup_steps", warmup_steps);
   }
 };
@@ -62,6 +71,7 @@ struct ErrorIntegratorState {
   double elevation = 0.0;   ///< E: swing accumulator of the elevation reflex
   double last_error = 0.0;  ///< ē(t−1)
   bool was_stance = true;   ///< stance flag of the previous step
+  bool unloaded = false;    ///< the foot has unloaded in this swing (elevation_after_unload)
   int steps = 0;            ///< steps seen, for the warm-up
 };
 
@@ -73,6 +83,7 @@ struct ErrorIntegratorIn {
   bool stance = true;           ///< the CPG's stance flag
   double filtered_error = 0.0;  ///< ē(t)
   double mi = 0.0;              ///< the CPG's effective MI
+  double target = -1.0;         ///< d(t), the preprocessed foot signal (−1 loaded)
 };
 
 /// Advances one leg by one control step.
