@@ -70,6 +70,8 @@ TEST(CliReproduce, SmokeReportHasFiguresWithCsvsAndTheClaimsTable) {
   EXPECT_GE(std::distance(std::sregex_iterator(report.begin(), report.end(), row),
                           std::sregex_iterator()),
             5);
+  EXPECT_NE(report.find("## Settings of the figures' experiments"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "fig4_weights.csv"));  // from the report's own Fig. 4 training
   EXPECT_NE(report.find("## Ablations"), std::string::npos);
   EXPECT_NE(report.find("## Gait × scenario"), std::string::npos);
 }
