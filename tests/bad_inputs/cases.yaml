@@ -1484,3 +1484,11 @@ cases:
     argv: [mjcf, --scenario, flat, --out, missing/scene.xml]
     exit: 2
     stderr: "missing"
+  # ---- claims (h-claims): the integrator's opt-in elevation_after_unload -------------------
+  - id: config-unload-level-out-of-range
+    about: the unload level of elevation_after_unload is a foot-signal value in [-1, 1]
+    setup:
+      - {write: c.yaml, text: "agent:\n  integrator: {elevation_after_unload: true, unload_level: 1.5}\n"}
+    argv: [run, --no-adaptation, --steps, "2", --config, c.yaml, --out, out]
+    exit: 2
+    stderr: "agent.integrator: unload_level = 1.5 is outside the allowed range [-1, 1]"
