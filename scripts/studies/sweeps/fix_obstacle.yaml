@@ -1,0 +1,6 @@
+scenario: obstacle
+args: [--weights, out/weights.json]
+parameters:
+  world.terrain.obstacle_height_m: [0.175]
+  agent.integrator.elevation_after_unload: [true]
+seeds: [1, 2, 3]
