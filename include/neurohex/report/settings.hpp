@@ -3,6 +3,7 @@
 /// How much `neurohex reproduce` runs: the sizes of each experiment for one mode.
 #include <vector>
 
+#include "neurohex/experiment/training.hpp"
 #include "neurohex/reservoir/params.hpp"
 
 namespace neurohex::report {
@@ -41,14 +42,16 @@ enum class ReproduceMode {
 
 /// The sizes of each experiment for one mode.
 struct ReproduceSettings {
-  int fig3_trials = 10;               ///< the paper's Fig. 3: 10 trials per point
-  std::vector<double> fig3_radii;     ///< spectral radii 0.1 … 1.5 (and the paper's 0.95)
-  std::vector<int> fig3_sizes;        ///< reservoir sizes 10 … 100
-  long fig3_sim_steps = 4000;         ///< simulated R1 recording: as long as the real one
-  long train_steps_per_gait = 2500;   ///< the paper's training length per gait
-  long train_eval_steps = 500;        ///< learning-off steps scored per gait
-  long train_transition_steps = 500;  ///< the training protocol's default
-  long fig5_steps = 600;              ///< flat run per gait (the last fig5_window plotted)
+  int fig3_trials = 10;            ///< the paper's Fig. 3: 10 trials per point
+  std::vector<double> fig3_radii;  ///< spectral radii 0.1 … 1.5 (and the paper's 0.95)
+  std::vector<int> fig3_sizes;     ///< reservoir sizes 10 … 100
+  long fig3_sim_steps = 4000;      ///< simulated R1 recording: as long as the real one
+  /// The training protocol's own defaults (experiment::TrainConfig): 2500 steps per gait (the
+  /// paper's), 500 learning-off steps scored, 500 transition steps.
+  long train_steps_per_gait = experiment::TrainConfig{}.steps_per_gait;
+  long train_eval_steps = experiment::TrainConfig{}.eval_steps;
+  long train_transition_steps = experiment::TrainConfig{}.transition_steps;
+  long fig5_steps = 600;  ///< flat run per gait (the last fig5_window plotted)
   long fig5_window = 200;
   int table_seeds = 5;               ///< ablation table: seeds 1…table_seeds
   int matrix_seeds = 3;              ///< gait × scenario matrix
