@@ -12,6 +12,10 @@ neurohex_add_test(test_limits
   SOURCES test_limits.cpp
   LIBS neurohex_experiment nlohmann_json::nlohmann_json)
 add_dependencies(test_limits neurohex)
+neurohex_add_test(test_cli_adapt
+  SOURCES test_cli_adapt.cpp
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_adapt neurohex)
 # 10⁵ control steps per terrain, each terrain its own CTest test (label soak).
 add_executable(test_terrain_soak test_terrain_soak.cpp)
 target_link_libraries(test_terrain_soak PRIVATE neurohex_experiment GTest::gtest GTest::gtest_main)

@@ -59,9 +59,12 @@ struct NoveltyGateParams {
   /// A stride shorter than this (steps) is phase noise, not a stride: it is merged into the next.
   int min_stride_steps = 6;
   /// ρ of the leg's RLS readout is reset to this × I when the gate opens, so the readout
-  /// re-learns at the speed of a fresh one while keeping its weights [choose: a ridge of
-  /// 1/100 against the current weights; the fresh readout's I/β = 10⁴·I overshoots on noise].
-  double covariance_reset = 100.0;
+  /// re-learns faster than its trained ρ allows while keeping its weights [choose: a ridge of
+  /// 1/10 against the current weights. 100 re-adapts a halved foot sensor 9 s sooner, but a
+  /// gate opened while the robot is stuck on the 0.15 m obstacle then fits the stall within a
+  /// stride, and the obstacle fails on 2 of 5 seeds (30: 1 of 2 failing seeds still fails);
+  /// docs/adaptation.md].
+  double covariance_reset = 10.0;
 
   void validate(const std::string& where) const;
 

@@ -1,0 +1,56 @@
+// Continual learning through the novelty gate, end to end with the built `neurohex`: models
+// trained on flat ground, then (a) gated learning must not lose the 0.15 m obstacle on the seed
+// where a stronger covariance reset did (docs/adaptation.md), (b) `neurohex adapt` re-adapts a
+// halved front-foot sensor with the gated learner while the frozen models and the template do not.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "../support/cli_test.hpp"
+
+namespace neurohex::test {
+namespace {
+
+class CliAdapt : public ::testing::Test {
+ protected:
+  static std::filesystem::path weights() {
+    return std::filesystem::temp_directory_path() / "neurohex_cli_adapt" / "weights.json";
+  }
+  static void SetUpTestSuite() {
+    const auto dir = weights().parent_path();
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const auto r = run_neurohex("train --seed 1 --out " + weights().string(), dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+};
+
+TEST_F(CliAdapt, GatedLearningKeepsTheObstacle) {
+  const auto dir = scratch_dir("cli_adapt", true);
+  const auto r =
+      run_neurohex("run --scenario obstacle --weights " + weights().string() +
+                       " --learn --gate --seed 3 --out " + (dir / "run").string() + " --json",
+                   dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(dir / "run" / "summary.json"));
+  EXPECT_TRUE(j.at("success").get<bool>()) << "gated learning lost the obstacle (seed 3)";
+}
+
+TEST_F(CliAdapt, HalvedFootSensorReadaptsOnlyWithTheLearner) {
+  const auto dir = scratch_dir("cli_adapt", true);
+  const auto r = run_neurohex(
+      "adapt --change foot-gain:L1:0.5@40 --seeds 1 --json --weights " + weights().string(), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto v = nlohmann::json::parse(r.out).at("variants");
+  ASSERT_FALSE(v.at("gated").at("readapt_s").is_null());
+  EXPECT_LT(v.at("gated").at("readapt_s").get<double>(), 50.0);
+  EXPECT_LT(v.at("gated").at("nrmse_last_10s").at("L1").get<double>(), 0.25);
+  EXPECT_TRUE(v.at("frozen").at("readapt_s").is_null());
+  EXPECT_GT(v.at("frozen").at("nrmse_last_10s").at("L1").get<double>(), 0.4);
+  EXPECT_GT(v.at("template").at("nrmse_last_10s").at("L1").get<double>(), 0.4);
+  EXPECT_LE(v.at("gated").at("events_per_min_after").get<double>(),
+            v.at("unchanged").at("events_per_min_after").get<double>() + 2.0);
+}
+
+}  // namespace
+}  // namespace neurohex::test
