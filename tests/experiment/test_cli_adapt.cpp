@@ -11,35 +11,31 @@
 namespace neurohex::test {
 namespace {
 
-class CliAdapt : public ::testing::Test {
- protected:
-  static std::filesystem::path weights() {
-    return std::filesystem::temp_directory_path() / "neurohex_cli_adapt" / "weights.json";
-  }
-  static void SetUpTestSuite() {
-    const auto dir = weights().parent_path();
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    const auto r = run_neurohex("train --seed 1 --out " + weights().string(), dir);
-    ASSERT_EQ(r.code, 0) << r.err;
-  }
-};
+/// Models trained on flat ground into `dir` (each test its own: CTest may run them in parallel).
+std::string train(const std::filesystem::path& dir) {
+  const auto w = (dir / "weights.json").string();
+  const auto r = run_neurohex("train --seed 1 --out " + w, dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+  return w;
+}
 
-TEST_F(CliAdapt, GatedLearningKeepsTheObstacle) {
+TEST(CliAdapt, GatedLearningKeepsTheObstacle) {
   const auto dir = scratch_dir("cli_adapt", true);
+  const auto w = train(dir);
   const auto r =
-      run_neurohex("run --scenario obstacle --weights " + weights().string() +
-                       " --learn --gate --seed 3 --out " + (dir / "run").string() + " --json",
+      run_neurohex("run --scenario obstacle --weights " + w + " --learn --gate --seed 3 --out " +
+                       (dir / "run").string() + " --json",
                    dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(dir / "run" / "summary.json"));
   EXPECT_TRUE(j.at("success").get<bool>()) << "gated learning lost the obstacle (seed 3)";
 }
 
-TEST_F(CliAdapt, HalvedFootSensorReadaptsOnlyWithTheLearner) {
+TEST(CliAdapt, HalvedFootSensorReadaptsOnlyWithTheLearner) {
   const auto dir = scratch_dir("cli_adapt", true);
-  const auto r = run_neurohex(
-      "adapt --change foot-gain:L1:0.5@40 --seeds 1 --json --weights " + weights().string(), dir);
+  const auto w = train(dir);
+  const auto r =
+      run_neurohex("adapt --change foot-gain:L1:0.5@40 --seeds 1 --json --weights " + w, dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto v = nlohmann::json::parse(r.out).at("variants");
   ASSERT_FALSE(v.at("gated").at("readapt_s").is_null());
