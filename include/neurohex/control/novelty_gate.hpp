@@ -29,6 +29,8 @@
 #include <array>
 #include <string>
 
+#include "neurohex/core/fields.hpp"
+
 namespace neurohex::control {
 
 /// Longest stride history the gate keeps.
@@ -68,19 +70,8 @@ struct NoveltyGateParams {
 
   void validate(const std::string& where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("enabled", enabled);
-    v("open_rms", open_rms);
-    v("close_nrmse", close_nrmse);
-    v("std_floor", std_floor);
-    v("open_strides", open_strides);
-    v("close_strides", close_strides);
-    v("regularity", regularity);
-    v("max_open_strides", max_open_strides);
-    v("min_stride_steps", min_stride_steps);
-    v("covariance_reset", covariance_reset);
-  }
+  NEUROHEX_FIELDS(enabled, open_rms, close_nrmse, std_floor, open_strides, close_strides,
+                  regularity, max_open_strides, min_stride_steps, covariance_reset)
 };
 
 /// What one stride left.
