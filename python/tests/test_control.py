@@ -69,6 +69,6 @@ def test_controller_array_and_dict_agree(tmp_path):
         c.step({"joints": np.zeros(19)})
     with pytest.raises(ValueError):
         neurohex.Controller(weights=str(tmp_path / "missing.json"))
-    with pytest.raises(ValueError, match="trained"):
-        neurohex.Controller(gait="tripod")  # no reservoir output for tripod
+    # every gait preset has a reservoir output, tripod (flat ground's gait) too
+    neurohex.Controller(gait="tripod")
     neurohex.Controller(gait="tripod", adaptation=False)

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -79,6 +80,14 @@ ControllerState make_controller_state(const ControllerParams& params, cpg::Gait 
   return s;
 }
 
+std::string trained_gait_list(std::size_t count) {
+  std::string out;
+  for (std::size_t i = 0; i < std::min(count, kTrainedGaits.size()); ++i) {
+    out += (i ? ", " : "") + std::string(cpg::gait_name(kTrainedGaits[i]));
+  }
+  return out;
+}
+
 std::optional<int> gait_output(cpg::Gait gait) {
   for (std::size_t i = 0; i < kTrainedGaits.size(); ++i) {
     if (kTrainedGaits[i] == gait) return static_cast<int>(i);
@@ -134,13 +143,16 @@ void Controller::set_readouts(const std::array<Eigen::MatrixXd, kLegCount>& w_ou
 }
 
 void Controller::set_gait(cpg::Gait gait) {
-  const auto out = gait_output(gait);
+  auto out = gait_output(gait);
+  const int outputs = models_[0].network().outputs();
+  if (out && *out >= outputs) out.reset();
   const bool needs_output = params_.forward_model.predictor == Predictor::Reservoir;
   if (!out && needs_output && params_.ablation.adaptation) {
-    throw InputError(
-        fmt::format("gait '{}' has no trained forward-model output (trained gaits: wave, tetrapod, "
-                    "caterpillar); use --no-adaptation or --forward-model template",
-                    cpg::gait_name(gait)));
+    throw InputError(fmt::format(
+        "gait '{}' has no trained forward-model output (the networks have outputs for: {}); "
+        "make weights for every gait with 'neurohex train --out FILE', or use --no-adaptation or "
+        "--forward-model template",
+        cpg::gait_name(gait), trained_gait_list(static_cast<std::size_t>(outputs))));
   }
   gait_ = gait;
   output_ = out.value_or(0);

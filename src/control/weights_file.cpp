@@ -99,8 +99,12 @@ void check_header(const json& doc, std::string_view source) {
                              kWeightsVersion));
   }
   if (!doc.contains("gaits") || doc["gaits"] != gait_names()) {
-    fail(source, fmt::format("gaits {} do not match the trained gaits {} of this build",
-                             doc.contains("gaits") ? doc["gaits"].dump() : "(missing)",
+    // A file of an older build (wave, tetrapod, caterpillar: before tripod was trained) would
+    // leave flat ground's default gait without an output; retraining takes seconds.
+    fail(source, fmt::format("gaits {} do not match the gaits {} this build trains (a file from "
+                             "an older neurohex?); make new weights with 'neurohex train --out "
+                             "FILE'",
+                             doc.contains("gaits") ? printable(doc["gaits"].dump()) : "(missing)",
                              gait_names().dump()));
   }
   if (!doc.contains("legs") || !doc["legs"].is_object()) fail(source, "missing object 'legs'");

@@ -113,6 +113,12 @@ nlohmann::json nrmse_json(const std::vector<std::array<double, kLegCount>>& tabl
   }
   return out;
 }
+nlohmann::json trained_gait_names() {
+  nlohmann::json names = nlohmann::json::array();
+  for (const auto g : control::kTrainedGaits) names.push_back(std::string(cpg::gait_name(g)));
+  return names;
+}
+
 void remove_old_weights(const std::filesystem::path& path) {
   std::error_code ec;
   std::filesystem::remove(path, ec);
@@ -207,7 +213,7 @@ TrainResult train_forward_models(const TrainConfig& config, bool progress) {
       {"transition_steps", config.transition_steps},
       {"restart_each_gait", config.restart_each_gait},
       {kFootForceMeanKey, config.world.sensors.foot_force_mean},
-      {"gaits", {"wave", "tetrapod", "caterpillar"}},
+      {"gaits", trained_gait_names()},
       {"nrmse", nrmse_json(result.nrmse)},
       {"wall_time_s", result.wall_time_s},
       {"sim_steps", walk.step}};

@@ -11,6 +11,7 @@
 #include "neurohex/core/series_io.hpp"
 #include "neurohex/core/yaml_keys.hpp"
 #include "spec_conflicts.hpp"
+#include "spec_paths.hpp"
 
 namespace neurohex::sweep {
 
@@ -148,9 +149,9 @@ std::string point_id(const SweepSpec& spec, const std::vector<std::string>& valu
   append_field(key, spec.scenario);
   append_field(key, spec.gait);
   append_field(key, std::to_string(spec.steps));
-  append_field(key, spec.config.string());
-  append_field(key, std::to_string(spec.args.size()));
-  for (const auto& a : spec.args) append_field(key, a);
+  append_field(key, spec.config_as_written);
+  append_field(key, std::to_string(spec.args_as_written.size()));
+  for (const auto& a : spec.args_as_written) append_field(key, a);
   for (std::size_t i = 0; i < values.size(); ++i) {
     append_field(key, spec.parameters[i].key);
     append_field(key, values[i]);
@@ -195,6 +196,7 @@ SweepSpec parse_spec(const std::string& text, const std::string& source,
   if (!root.IsMap()) throw InputError(source + ": a sweep file must be a mapping");
   check_keys(root, source);
   SweepSpec spec;
+  spec.base_dir = std::filesystem::absolute(base_dir.empty() ? "." : base_dir).lexically_normal();
   if (!root["scenario"]) fail(source, "scenario", "is required");
   spec.scenario = scalar<std::string>(root["scenario"], source, "scenario", "a scenario name");
   if (root["gait"]) spec.gait = scalar<std::string>(root["gait"], source, "gait", "a gait name");
@@ -203,7 +205,8 @@ SweepSpec parse_spec(const std::string& text, const std::string& source,
     if (spec.steps < 1) fail(source, "steps", "must be at least 1");
   }
   if (root["config"]) {
-    spec.config = base_dir / scalar<std::string>(root["config"], source, "config", "a path");
+    spec.config_as_written = scalar<std::string>(root["config"], source, "config", "a path");
+    spec.config = resolve_path(spec.base_dir, spec.config_as_written);
     if (!std::filesystem::exists(spec.config)) {
       fail(source, "config", fmt::format("names {}, which does not exist", spec.config.string()));
     }
@@ -211,7 +214,8 @@ SweepSpec parse_spec(const std::string& text, const std::string& source,
   if (root["args"]) {
     if (!root["args"].IsSequence()) fail(source, "args", "must be a list of arguments");
     for (const auto& a : root["args"])
-      spec.args.push_back(scalar<std::string>(a, source, "args", "text"));
+      spec.args_as_written.push_back(scalar<std::string>(a, source, "args", "text"));
+    spec.args = resolve_arg_paths(spec.base_dir, spec.args_as_written);
   }
   if (root["parameters"]) {
     if (!root["parameters"].IsMap()) fail(source, "parameters", "must be a mapping key: values");
@@ -278,8 +282,14 @@ YAML::Node point_config(const SweepSpec& spec, const RunPoint& point) {
   YAML::Node root =
       spec.config.empty() ? YAML::Node(YAML::NodeType::Map) : load_yaml_file(spec.config.string());
   if (!root.IsMap()) throw InputError(spec.config.string() + ": must be a mapping");
+  if (!spec.config.empty()) resolve_config_paths(spec.config.parent_path(), root);
   for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
-    set_dotted(root, split_dots(spec.parameters[i].key), 0, YAML::Load(point.values[i]));
+    const auto& key = spec.parameters[i].key;
+    const YAML::Node value = YAML::Load(point.values[i]);
+    set_dotted(root, split_dots(key), 0,
+               is_path_key(key) && value.IsScalar()
+                   ? YAML::Node(resolve_value(spec.base_dir, key, value.Scalar()))
+                   : value);
   }
   return root;
 }

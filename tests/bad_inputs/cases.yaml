@@ -323,13 +323,14 @@ cases:
     argv: [run, --scenario, gap, --weights, N.json, --steps, "2", --out, out]
     exit: 2
     stderr: "weights.gain[0]: must be a finite number"
-  - id: run-gait-without-output
-    about: "tripod (no trained output) with the reservoir forward model"
+  - id: run-weights-of-an-older-build
+    about: "weights trained before tripod was (three gaits) on flat ground, whose gait is tripod"
     setup:
       - {weights: W.json}
-    argv: [run, --scenario, flat, --gait, tripod, --weights, W.json, --steps, "2", --out, out]
+      - {json_set: O.json, from: W.json, pointer: /gaits, value: "[\"wave\", \"tetrapod\", \"caterpillar\"]"}
+    argv: [run, --scenario, flat, --weights, O.json, --steps, "2", --out, out]
     exit: 2
-    stderr: "gait 'tripod' has no trained forward-model output"
+    stderr: "(a file from an older neurohex?); make new weights with 'neurohex train --out FILE'"
 
   # ---- run: YAML config -------------------------------------------------------------------
   - id: config-missing

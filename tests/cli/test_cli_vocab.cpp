@@ -175,6 +175,68 @@ TEST(CliVocab, ASavedConfigRepeatsTheRunFromAnotherFolder) {
   EXPECT_EQ(slurp(d / "b" / "mine" / "series.csv"), slurp(d / "a" / "run" / "series.csv"));
 }
 
+TEST(CliVocab, TheAdaptiveControllerRunsOnFlatGroundWithItsDefaultGait) {
+  const fs::path d = scratch();
+  ASSERT_EQ(
+      nh("train --steps-per-gait 1 --eval-steps 1 --transition-steps 0 --out w.json", d).code, 0);
+  const auto log = nlohmann::json::parse(slurp(d / "w.json.log.json"));
+  EXPECT_EQ(log.at("gaits"), nlohmann::json({"wave", "tetrapod", "caterpillar", "tripod"}));
+  EXPECT_TRUE(log.at("nrmse").contains("tripod"));
+  const CliResult trained = nh("run --scenario flat --weights w.json --steps 20 --out a", d);
+  ASSERT_EQ(trained.code, 0) << trained.err;
+  EXPECT_EQ(summary(d / "a").at("gait"), "tripod");
+  const CliResult learn = nh("run --scenario flat --learn --steps 20 --out b", d);
+  ASSERT_EQ(learn.code, 0) << learn.err;
+  EXPECT_EQ(summary(d / "b").at("gait"), "tripod");
+}
+
+TEST(CliVocab, ASweepStartedFromAnotherFolderFindsThePathsItsSpecNames) {
+  // Every relative path in a sweep spec is relative to the file that names it: `args:` and
+  // `config:` to the spec, the base config's weights to the base config.
+  const fs::path d = scratch();
+  fs::create_directories(d / "spec" / "base");
+  ASSERT_EQ(nh("train --steps-per-gait 1 --eval-steps 1 --transition-steps 0 --out w.json",
+               d / "spec")
+                .code,
+            0);
+  fs::copy_file(d / "spec" / "w.json", d / "spec" / "base" / "w2.json");
+  write(d / "spec" / "s.yaml",
+        "scenario: gap
+steps: 3
+args: [--weights, w.json, --snapshot, '2:shot.png']
+"
+        "seeds: [1]
+");
+  write(d / "spec" / "base" / "b.yaml", "weights: w2.json
+");
+  write(d / "spec" / "c.yaml", "scenario: gap
+steps: 3
+config: base/b.yaml
+seeds: [1]
+");
+  fs::create_directories(d / "elsewhere");
+  const CliResult args = nh("sweep --spec ../spec/s.yaml --out sw --jobs 1", d / "elsewhere");
+  ASSERT_EQ(args.code, 0) << args.err;
+  const CliResult base = nh("sweep --spec ../spec/c.yaml --out sc --jobs 1", d / "elsewhere");
+  ASSERT_EQ(base.code, 0) << base.err;
+  const auto run_config = [](const fs::path& sweep) {
+    for (const auto& e : fs::directory_iterator(sweep / "runs"))
+      return YAML::LoadFile((e.path() / "config.yaml").string());
+    return YAML::Node();
+  };
+  const auto canonical = [](const fs::path& p) { return fs::weakly_canonical(p).string(); };
+  EXPECT_EQ(run_config(d / "elsewhere" / "sw")["weights"].as<std::string>(),
+            canonical(d / "spec" / "w.json"));
+  EXPECT_EQ(run_config(d / "elsewhere" / "sc")["weights"].as<std::string>(),
+            canonical(d / "spec" / "base" / "w2.json"));
+  EXPECT_TRUE(fs::exists(d / "spec" / "shot.png"));
+  // The point ids hash the spec as written: the same sweep started from the spec's own folder
+  // has the same ids (so it resumes), and the same results.
+  const CliResult here = nh("sweep --spec s.yaml --out ../elsewhere/sw --jobs 1", d / "spec");
+  ASSERT_EQ(here.code, 0) << here.err;
+  EXPECT_NE(here.out.find("0 ran, 1 already done"), std::string::npos) << here.out << here.err;
+}
+
 TEST(CliVocab, GaitConfigIsTheRunConfigAndRefusesUnknownAndMisplacedKeys) {
   const fs::path d = scratch();
   write(d / "fast.yaml", "agent:\n  cpg:\n    oscillator:\n      w_cross: 0.3\n");

@@ -125,11 +125,40 @@ TEST(Controller, PureCpgAndAdaptiveAgreeUntilTheFirstEvent) {
   EXPECT_GT(compared, 300);  // at least the warm-up
 }
 
-TEST(Controller, GaitWithoutTrainedOutputIsAnInputError) {
+TEST(Controller, EveryGaitPresetHasATrainedOutput) {
+  // Flat ground's default gait is tripod: the adaptive controller must run it.
+  for (const auto& [gait, name] : cpg::enum_names(cpg::Gait{})) {
+    EXPECT_TRUE(gait_output(gait).has_value()) << name;
+  }
   ControllerParams p;
-  EXPECT_THROW(Controller(p, cpg::Gait::Tripod, 1), InputError);
-  p.ablation.adaptation = false;
   EXPECT_NO_THROW(Controller(p, cpg::Gait::Tripod, 1));
+  EXPECT_EQ(Controller(p, cpg::Gait::Tripod, 1).models()[0].network().outputs(),
+            static_cast<int>(kTrainedGaits.size()));
+}
+
+TEST(Controller, AGaitBeyondTheNetworksOutputsIsAnInputError) {
+  // Networks with the three outputs of an older build (wave, tetrapod, caterpillar).
+  ControllerParams p;
+  const auto models = [&] {
+    std::array<LegForwardModel, kLegCount> m = Controller(p, cpg::Gait::Wave, 1).models();
+    for (std::size_t i = 0; i < kLegCount; ++i)
+      m[i] = LegForwardModel(p.forward_model, 3, leg_seed(1, static_cast<int>(i)));
+    return m;
+  };
+  Controller c(p, cpg::Gait::Wave, models());
+  EXPECT_NO_THROW(c.set_gait(cpg::Gait::Caterpillar));
+  try {
+    c.set_gait(cpg::Gait::Tripod);
+    ADD_FAILURE() << "tripod accepted without an output";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("outputs for: wave, tetrapod, caterpillar"), std::string::npos) << what;
+    EXPECT_NE(what.find("neurohex train"), std::string::npos) << what;
+  }
+  EXPECT_EQ(c.gait(), cpg::Gait::Caterpillar);  // a refused change leaves the gait as it was
+  EXPECT_THROW(Controller(p, cpg::Gait::Tripod, models()), InputError);
+  p.ablation.adaptation = false;
+  EXPECT_NO_THROW(Controller(p, cpg::Gait::Tripod, models()));
 }
 
 TEST(Controller, SixLegsHaveDifferentReservoirs) {

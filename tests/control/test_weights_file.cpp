@@ -65,6 +65,16 @@ TEST_F(WeightsFile, WrongVersionFormatAndGaitsAreReported) {
   EXPECT_NE(error_of(gaits).find("do not match"), std::string::npos);
 }
 
+TEST_F(WeightsFile, AFileOfAnOlderBuildNamesTheFix) {
+  // Before tripod was trained, files held three gaits; such a file is refused with the way out.
+  auto old = text;
+  old.replace(old.find(",\"tripod\"]"), 10, "]");
+  const auto what = error_of(old);
+  EXPECT_NE(what.find("[\"wave\",\"tetrapod\",\"caterpillar\"]"), std::string::npos) << what;
+  EXPECT_NE(what.find("make new weights with 'neurohex train --out FILE'"), std::string::npos)
+      << what;
+}
+
 TEST_F(WeightsFile, SingleReservoirModelIsNamedAsSuch) {
   const auto single = reservoir::model_to_json(controller.models()[0].network());
   EXPECT_NE(error_of(single).find("neurohex train"), std::string::npos);

@@ -14,3 +14,10 @@ add_test(NAME readme_facts_check
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/readme-facts
                  --cli $<TARGET_FILE:neurohex> --check)
 set_tests_properties(readme_facts_check PROPERTIES TIMEOUT 600)
+
+# docs/sim.md's table of the pure CPG on the scenarios and its gallery caption are what the
+# commands make today (scripts/sim-facts reruns 16 pure-CPG runs).
+add_test(NAME sim_facts_check
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/sim-facts
+                 --cli $<TARGET_FILE:neurohex> --check)
+set_tests_properties(sim_facts_check PROPERTIES TIMEOUT 900 LABELS docs)

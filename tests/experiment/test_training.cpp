@@ -46,8 +46,8 @@ TEST(Training, EachGaitIsMeasuredFromRestExactlyAsARunStartsIt) {
   ASSERT_TRUE(config.restart_each_gait) << "the default protocol starts every block from rest";
   const TrainResult r = train_forward_models(config, false);
   EXPECT_EQ(r.log.at("restart_each_gait"), true);
-  // Blocks: learn wave, tetrapod, caterpillar (0–2), then measure them (3–5); block k > 0
-  // starts from the start pose of seed + k.
+  // Blocks: learn wave, tetrapod, caterpillar, tripod (0–3), then measure them (4–7); block
+  // k > 0 starts from the start pose of seed + k.
   const auto seed = static_cast<std::uint64_t>(config.seed);
   const std::uint64_t learning_blocks = control::kTrainedGaits.size();
   for (std::size_t g = 0; g < control::kTrainedGaits.size(); ++g) {

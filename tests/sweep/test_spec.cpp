@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <set>
 
 #include "neurohex/core/error.hpp"
@@ -88,6 +90,53 @@ TEST(SweepSpec, PointConfigSetsDottedKeys) {
   const auto cfg = point_config(s, expand_grid(s)[0]);
   EXPECT_DOUBLE_EQ(cfg["terrain"]["gap_width"].as<double>(), 0.2);
   EXPECT_TRUE(cfg["a"]["b"]["c"].as<bool>());
+}
+
+TEST(SweepSpec, ArgsPathsAreRelativeToTheSpecFile) {
+  const auto s = parse_spec(
+      "scenario: gap\nargs: [--weights, w/a.json, --no-adaptation, --video=v.mp4, --snapshot, "
+      "'1:a.png', '2:/abs/b.png', --course, mixed, --course, c.yaml, --gap-width, '0.2']\n",
+      "s.yaml", "/sweeps/x");
+  const std::vector<std::string> expected = {
+      "--weights", "/sweeps/x/w/a.json", "--no-adaptation", "--video=/sweeps/x/v.mp4",
+      "--snapshot", "1:/sweeps/x/a.png", "2:/abs/b.png", "--course", "mixed", "--course",
+      "/sweeps/x/c.yaml", "--gap-width", "0.2"};
+  EXPECT_EQ(s.args, expected);
+  EXPECT_EQ(s.args_as_written.at(1), "w/a.json");
+}
+
+TEST(SweepSpec, PointIdsDoNotDependOnWhereTheSpecIs) {
+  const std::string text =
+      "scenario: gap\nargs: [--weights, w.json]\nparameters: {a.b: [1, 2]}\nseeds: [1]\n";
+  const auto here = expand_grid(parse_spec(text, "s.yaml", "."));
+  const auto there = expand_grid(parse_spec(text, "s.yaml", "/elsewhere"));
+  ASSERT_EQ(here.size(), there.size());
+  for (std::size_t i = 0; i < here.size(); ++i) EXPECT_EQ(here[i].id, there[i].id);
+}
+
+TEST(SweepSpec, PointConfigResolvesPathKeysAgainstTheFileThatNamesThem) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("neurohex_spec_paths_" +
+                                                    std::to_string(::testing::UnitTest::GetInstance()
+                                                                       ->random_seed()));
+  fs::create_directories(dir / "base");
+  std::ofstream(dir / "base" / "b.yaml")
+      << "weights: w.json\nworld: {terrain: {course: c.yaml}}\n";
+  const auto s = parse_spec("scenario: gap\nconfig: base/b.yaml\n", "s.yaml", dir);
+  const auto cfg = point_config(s, expand_grid(s)[0]);
+  EXPECT_EQ(cfg["weights"].as<std::string>(), (dir / "base" / "w.json").string());
+  EXPECT_EQ(cfg["world"]["terrain"]["course"].as<std::string>(),
+            (dir / "base" / "c.yaml").string());
+  const auto p = parse_spec(
+      "scenario: course\nparameters: {weights: [w1.json], world.terrain.course: [mixed, "
+      "my.yaml]}\n",
+      "s.yaml", dir);
+  const auto grid = expand_grid(p);
+  EXPECT_EQ(point_config(p, grid[0])["weights"].as<std::string>(), (dir / "w1.json").string());
+  EXPECT_EQ(point_config(p, grid[0])["world"]["terrain"]["course"].as<std::string>(), "mixed");
+  EXPECT_EQ(point_config(p, grid[1])["world"]["terrain"]["course"].as<std::string>(),
+            (dir / "my.yaml").string());
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -122,9 +122,15 @@ struct ControllerParams {
   }
 };
 
-/// Gaits with a trained forward-model output, in output order (model.md §3.1: M = 3).
-inline constexpr std::array<cpg::Gait, 3> kTrainedGaits = {cpg::Gait::Wave, cpg::Gait::Tetrapod,
-                                                           cpg::Gait::Caterpillar};
+/// Gaits with a trained forward-model output, in output order. The paper trains three
+/// (model.md §3.1: M = 3); tripod, flat ground's default gait, is trained too so that the
+/// adaptive controller runs on every scenario with its default gait [extension]. Tripod comes
+/// last: the gated readout trains each output with its own covariance from a start at rest,
+/// so the first three outputs learn exactly what they learned without it.
+inline constexpr std::array<cpg::Gait, 4> kTrainedGaits = {
+    cpg::Gait::Wave, cpg::Gait::Tetrapod, cpg::Gait::Caterpillar, cpg::Gait::Tripod};
+/// "wave, tetrapod, caterpillar, tripod": the first `count` trained gaits, for messages.
+std::string trained_gait_list(std::size_t count = kTrainedGaits.size());
 /// Output index of a gait, or nothing when the gait has no trained output.
 std::optional<int> gait_output(cpg::Gait gait);
 
@@ -196,7 +202,9 @@ class Controller {
   void reset();
 
   /// Changes gait while walking (the CPG moves MI smoothly). Throws InputError when the
-  /// reservoir predictor has no trained output for it and adaptation is on.
+  /// reservoir predictor has no trained output for it and adaptation is on: a gait outside
+  /// kTrainedGaits, or one whose output index the forward models' networks do not have
+  /// (networks built with fewer outputs).
   void set_gait(cpg::Gait gait);
   cpg::Gait gait() const { return gait_; }
   void set_learning(bool on);

@@ -4,11 +4,13 @@
 /// writes it, `neurohex run --weights` reads it). The format is recognised by its content:
 /// @code
 ///   { "format": "neurohex-forward-models", "version": 1,
-///     "gaits": ["wave", "tetrapod", "caterpillar"],          // output order
+///     "gaits": ["wave", "tetrapod", "caterpillar", "tripod"],  // output order
 ///     "meta": { ... free-form: protocol, seed, steps ... },
 ///     "legs": { "R1": <neurohex-esn model, reservoir/model_file.hpp>, ..., "L3": ... } }
 /// @endcode
-/// Loading checks the format, the version, the gait list, that all six legs are present with
+/// Loading checks the format, the version, the gait list (it must equal kTrainedGaits: a file
+/// of an older build, trained before tripod was, is refused with the advice to rerun
+/// `neurohex train`), that all six legs are present with
 /// one input and one output per gait, that no other key or leg is there, that the controller
 /// params recorded in meta.controller_yaml (when present) read and validate like a config, and
 /// everything reservoir/model_file.hpp checks; every error names the file and the part that is

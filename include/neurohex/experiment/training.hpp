@@ -1,9 +1,11 @@
 #pragma once
 /// @file training.hpp
 /// The training protocol of model.md §3.4: the robot walks flat ground with wave, tetrapod and
-/// caterpillar in turn (steps_per_gait each), its six forward models learning online from the
-/// pure CPG's efference copies and the felt foot contacts; then it walks each gait again with
-/// learning off and every leg's NRMSE of prediction against the foot signal is measured.
+/// caterpillar in turn (steps_per_gait each), then tripod (control::kTrainedGaits: flat
+/// ground's default gait, trained too so that the adaptive controller runs there), its six
+/// forward models learning online from the pure CPG's efference copies and the felt foot
+/// contacts; then it walks each gait again with learning off and every leg's NRMSE of
+/// prediction against the foot signal is measured.
 ///
 /// Protocols:
 /// - **gated** (default): only the active gait's output is trained and read; one set of
@@ -53,7 +55,7 @@ struct TrainConfig {
 /// What training produced.
 struct TrainResult {
   std::unique_ptr<control::Controller> controller;  ///< trained, learning off
-  /// NRMSE per gait (rows: wave, tetrapod, caterpillar) and leg (R1 … L3).
+  /// NRMSE per gait (rows: control::kTrainedGaits, wave … tripod) and leg (R1 … L3).
   std::vector<std::array<double, kLegCount>> nrmse;
   /// Paper protocol only: the same with the final (un-recalled) summed readout.
   std::vector<std::array<double, kLegCount>> nrmse_unrecalled;
