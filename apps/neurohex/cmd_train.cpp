@@ -64,7 +64,8 @@ void train(const TrainArgs& a) {
 Registration reg{[](CLI::App& app) {
   auto a = std::make_shared<TrainArgs>();
   auto* sub = app.add_subcommand(
-      "train", "Learn the six forward models walking flat ground (wave, tetrapod, caterpillar, tripod)");
+      "train",
+      "Learn the six forward models walking flat ground (wave, tetrapod, caterpillar, tripod)");
   sub->add_option("--out", a->out, "weights file to write (JSON; atomically)")->required();
   sub->add_option("--steps-per-gait", a->config.steps_per_gait,
                   "learning steps per gait (the paper's protocol: 2500)")

@@ -93,8 +93,7 @@ void resolve_config_paths(const fs::path& base, YAML::Node root) {
   if (!world || !world.IsMap()) return;
   YAML::Node terrain = world["terrain"];
   if (terrain && terrain.IsMap() && terrain["course"] && terrain["course"].IsScalar()) {
-    terrain["course"] =
-        resolve_value(base, std::string(kCourseKey), terrain["course"].Scalar());
+    terrain["course"] = resolve_value(base, std::string(kCourseKey), terrain["course"].Scalar());
   }
 }
 

@@ -177,8 +177,8 @@ TEST(CliVocab, ASavedConfigRepeatsTheRunFromAnotherFolder) {
 
 TEST(CliVocab, TheAdaptiveControllerRunsOnFlatGroundWithItsDefaultGait) {
   const fs::path d = scratch();
-  ASSERT_EQ(
-      nh("train --steps-per-gait 1 --eval-steps 1 --transition-steps 0 --out w.json", d).code, 0);
+  ASSERT_EQ(nh("train --steps-per-gait 1 --eval-steps 1 --transition-steps 0 --out w.json", d).code,
+            0);
   const auto log = nlohmann::json::parse(slurp(d / "w.json.log.json"));
   EXPECT_EQ(log.at("gaits"), nlohmann::json({"wave", "tetrapod", "caterpillar", "tripod"}));
   EXPECT_TRUE(log.at("nrmse").contains("tripod"));
@@ -195,10 +195,10 @@ TEST(CliVocab, ASweepStartedFromAnotherFolderFindsThePathsItsSpecNames) {
   // `config:` to the spec, the base config's weights to the base config.
   const fs::path d = scratch();
   fs::create_directories(d / "spec" / "base");
-  ASSERT_EQ(nh("train --steps-per-gait 1 --eval-steps 1 --transition-steps 0 --out w.json",
-               d / "spec")
-                .code,
-            0);
+  ASSERT_EQ(
+      nh("train --steps-per-gait 1 --eval-steps 1 --transition-steps 0 --out w.json", d / "spec")
+          .code,
+      0);
   fs::copy_file(d / "spec" / "w.json", d / "spec" / "base" / "w2.json");
   write(d / "spec" / "s.yaml",
         "scenario: gap
@@ -224,7 +224,8 @@ seeds: [1]
       return YAML::LoadFile((e.path() / "config.yaml").string());
     return YAML::Node();
   };
-  const auto canonical = [](const fs::path& p) { return fs::weakly_canonical(p).string(); };
+  const auto canonical = [](const fs::path& p) {
+    return fs::weakly_canonical(p).string(); };
   EXPECT_EQ(run_config(d / "elsewhere" / "sw")["weights"].as<std::string>(),
             canonical(d / "spec" / "w.json"));
   EXPECT_EQ(run_config(d / "elsewhere" / "sc")["weights"].as<std::string>(),
@@ -309,6 +310,40 @@ TEST(CliVocab, ConfigDefaultsPrintsARunConfigThatRuns) {
   write(d / "defaults.yaml", r.out);
   EXPECT_EQ(nh("run --config defaults.yaml --steps 3 --ablation pure_cpg --out o", d).code, 0);
   EXPECT_EQ(nh("gait --gait wave --config defaults.yaml", d).code, 0);
+}
+
+TEST(CliVocab, ConfigKeysTheDocsNameExist) {
+  // Every run-config key a document names in backticks (`agent.…`, `world.…`, and the retired
+  // `controller.…`) is a key of `neurohex config --defaults`.
+  const fs::path d = scratch();
+  const CliResult r = nh("config --defaults", d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const YAML::Node defaults = YAML::Load(r.out);
+  const std::regex key(R"(`((?:agent|world|controller)\.[a-z0-9_]+(?:\.[a-z0-9_]+)*)`)");
+  int checked = 0;
+  std::vector<fs::path> docs = {fs::path(NEUROHEX_SOURCE_DIR) / "README.md"};
+  for (const auto& e : fs::directory_iterator(fs::path(NEUROHEX_SOURCE_DIR) / "docs"))
+    if (e.path().extension() == ".md") docs.push_back(e.path());
+  for (const auto& doc : docs) {
+    const std::string text = slurp(doc);
+    for (std::sregex_iterator it(text.begin(), text.end(), key), end; it != end; ++it) {
+      const std::string dotted = (*it)[1];
+      YAML::Node node = YAML::Clone(defaults);  // reset() rebinds; = would assign into the tree
+      bool found = true;
+      std::size_t start = 0;
+      while (found) {
+        const auto dot = dotted.find('.', start);
+        const std::string part = dotted.substr(start, dot - start);
+        found = node.IsMap() && node[part];
+        if (found) node.reset(node[part]);
+        if (dot == std::string::npos) break;
+        start = dot + 1;
+      }
+      EXPECT_TRUE(found) << doc.filename() << " names `" << dotted << "`, not a config key";
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 10);
 }
 
 TEST(CliVocab, CliDefaultsAreTheLibraryDefaults) {

@@ -67,8 +67,10 @@ TEST_F(WeightsFile, WrongVersionFormatAndGaitsAreReported) {
 
 TEST_F(WeightsFile, AFileOfAnOlderBuildNamesTheFix) {
   // Before tripod was trained, files held three gaits; such a file is refused with the way out.
-  auto old = text;
-  old.replace(old.find(",\"tripod\"]"), 10, "]");
+  const std::string tripod = ",\"tripod\"]";
+  const auto at = text.find(tripod);
+  ASSERT_NE(at, std::string::npos);
+  const std::string old = text.substr(0, at) + "]" + text.substr(at + tripod.size());
   const auto what = error_of(old);
   EXPECT_NE(what.find("[\"wave\",\"tetrapod\",\"caterpillar\"]"), std::string::npos) << what;
   EXPECT_NE(what.find("make new weights with 'neurohex train --out FILE'"), std::string::npos)

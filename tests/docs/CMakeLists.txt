@@ -20,4 +20,4 @@ set_tests_properties(readme_facts_check PROPERTIES TIMEOUT 600)
 add_test(NAME sim_facts_check
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/sim-facts
                  --cli $<TARGET_FILE:neurohex> --check)
-set_tests_properties(sim_facts_check PROPERTIES TIMEOUT 900 LABELS docs)
+set_tests_properties(sim_facts_check PROPERTIES TIMEOUT 900)

@@ -98,9 +98,10 @@ TEST(SweepSpec, ArgsPathsAreRelativeToTheSpecFile) {
       "'1:a.png', '2:/abs/b.png', --course, mixed, --course, c.yaml, --gap-width, '0.2']\n",
       "s.yaml", "/sweeps/x");
   const std::vector<std::string> expected = {
-      "--weights", "/sweeps/x/w/a.json", "--no-adaptation", "--video=/sweeps/x/v.mp4",
-      "--snapshot", "1:/sweeps/x/a.png", "2:/abs/b.png", "--course", "mixed", "--course",
-      "/sweeps/x/c.yaml", "--gap-width", "0.2"};
+      "--weights",  "/sweeps/x/w/a.json", "--no-adaptation",  "--video=/sweeps/x/v.mp4",
+      "--snapshot", "1:/sweeps/x/a.png",  "2:/abs/b.png",     "--course",
+      "mixed",      "--course",           "/sweeps/x/c.yaml", "--gap-width",
+      "0.2"};
   EXPECT_EQ(s.args, expected);
   EXPECT_EQ(s.args_as_written.at(1), "w/a.json");
 }
@@ -116,12 +117,11 @@ TEST(SweepSpec, PointIdsDoNotDependOnWhereTheSpecIs) {
 
 TEST(SweepSpec, PointConfigResolvesPathKeysAgainstTheFileThatNamesThem) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("neurohex_spec_paths_" +
-                                                    std::to_string(::testing::UnitTest::GetInstance()
-                                                                       ->random_seed()));
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("neurohex_spec_paths_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
   fs::create_directories(dir / "base");
-  std::ofstream(dir / "base" / "b.yaml")
-      << "weights: w.json\nworld: {terrain: {course: c.yaml}}\n";
+  std::ofstream(dir / "base" / "b.yaml") << "weights: w.json\nworld: {terrain: {course: c.yaml}}\n";
   const auto s = parse_spec("scenario: gap\nconfig: base/b.yaml\n", "s.yaml", dir);
   const auto cfg = point_config(s, expand_grid(s)[0]);
   EXPECT_EQ(cfg["weights"].as<std::string>(), (dir / "base" / "w.json").string());

@@ -39,10 +39,10 @@ struct Parameter {
 
 struct SweepSpec {
   std::string scenario;
-  std::string gait;               ///< empty = the scenario's default
-  long long steps = 0;            ///< 0 = the scenario's time limit
-  std::filesystem::path config;   ///< absolute; empty = no base config
-  std::vector<std::string> args;  ///< extra `neurohex run` arguments, path values absolute
+  std::string gait;                ///< empty = the scenario's default
+  long long steps = 0;             ///< 0 = the scenario's time limit
+  std::filesystem::path config;    ///< absolute; empty = no base config
+  std::vector<std::string> args;   ///< extra `neurohex run` arguments, path values absolute
   std::filesystem::path base_dir;  ///< the sweep file's folder (absolute)
   std::string config_as_written;   ///< `config:` as the file has it (for the point ids)
   std::vector<std::string> args_as_written;  ///< `args:` as the file has it (for the point ids)
