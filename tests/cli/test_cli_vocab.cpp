@@ -201,19 +201,10 @@ TEST(CliVocab, ASweepStartedFromAnotherFolderFindsThePathsItsSpecNames) {
       0);
   fs::copy_file(d / "spec" / "w.json", d / "spec" / "base" / "w2.json");
   write(d / "spec" / "s.yaml",
-        "scenario: gap
-steps: 3
-args: [--weights, w.json, --snapshot, '2:shot.png']
-"
-        "seeds: [1]
-");
-  write(d / "spec" / "base" / "b.yaml", "weights: w2.json
-");
-  write(d / "spec" / "c.yaml", "scenario: gap
-steps: 3
-config: base/b.yaml
-seeds: [1]
-");
+        "scenario: gap\nsteps: 3\nargs: [--weights, w.json, --snapshot, '2:shot.png']\n"
+        "seeds: [1]\n");
+  write(d / "spec" / "base" / "b.yaml", "weights: w2.json\n");
+  write(d / "spec" / "c.yaml", "scenario: gap\nsteps: 3\nconfig: base/b.yaml\nseeds: [1]\n");
   fs::create_directories(d / "elsewhere");
   const CliResult args = nh("sweep --spec ../spec/s.yaml --out sw --jobs 1", d / "elsewhere");
   ASSERT_EQ(args.code, 0) << args.err;
@@ -224,8 +215,7 @@ seeds: [1]
       return YAML::LoadFile((e.path() / "config.yaml").string());
     return YAML::Node();
   };
-  const auto canonical = [](const fs::path& p) {
-    return fs::weakly_canonical(p).string(); };
+  const auto canonical = [](const fs::path& p) { return fs::weakly_canonical(p).string(); };
   EXPECT_EQ(run_config(d / "elsewhere" / "sw")["weights"].as<std::string>(),
             canonical(d / "spec" / "w.json"));
   EXPECT_EQ(run_config(d / "elsewhere" / "sc")["weights"].as<std::string>(),
