@@ -284,13 +284,13 @@ cases:
     exit: 2
     stderr: "V.json: unsupported version 99"
   - id: run-weights-gait-count
-    about: weights trained for two gaits instead of three
+    about: weights trained for two gaits instead of four
     setup:
       - {weights: W.json}
       - {json_set: G.json, from: W.json, pointer: /gaits, value: "[\"wave\", \"tetrapod\"]"}
     argv: [run, --scenario, gap, --weights, G.json, --steps, "2", --out, out]
     exit: 2
-    stderr: "do not match the trained gaits"
+    stderr: "do not match the gaits"
   - id: run-weights-missing-leg
     about: weights without leg L3
     setup:
