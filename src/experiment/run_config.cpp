@@ -113,11 +113,18 @@ void derive_bj_rest(const std::string& where, AgentConfig& agent) {
   agent.climb.rest_command = rest;
 }
 
+/// A course is a preset name unless it names a file (sim::load_course's rule).
+bool names_a_file(const std::string& course) {
+  return course.find('.') != std::string::npos || course.find('/') != std::string::npos;
+}
+
 }  // namespace
 
 void load_run_config(const std::string& path, RunConfig& config) {
   load_params(load_yaml_file(path), path, config);
   config.weights = resolve_from_file(path, "weights", config.weights);
+  auto& course = config.world.terrain.course;
+  if (names_a_file(course)) course = resolve_from_file(path, "world.terrain.course", course);
   derive_bj_rest(path, config.agent);
 }
 
@@ -129,6 +136,9 @@ std::string resolved_config_yaml(const RunConfig& config) {
   // Stored resolved, so that `--config DIR/config.yaml` repeats the run from any folder.
   if (!r.weights.empty())
     r.weights = std::filesystem::absolute(r.weights).lexically_normal().string();
+  if (names_a_file(r.world.terrain.course))
+    r.world.terrain.course =
+        std::filesystem::absolute(r.world.terrain.course).lexically_normal().string();
   YAML::Emitter out;
   out << params_to_yaml(r);
   return std::string(out.c_str()) + "\n";

@@ -175,6 +175,18 @@ TEST(CliVocab, ASavedConfigRepeatsTheRunFromAnotherFolder) {
   EXPECT_EQ(slurp(d / "b" / "mine" / "series.csv"), slurp(d / "a" / "run" / "series.csv"));
 }
 
+TEST(CliVocab, ACourseFileInAConfigIsRelativeToTheConfig) {
+  const fs::path d = scratch();
+  write(d / "a" / "c.yaml", "sections:\n  - {kind: flat, length_m: 2}\n");
+  write(d / "a" / "run.yaml", "scenario: course\nworld:\n  terrain:\n    course: c.yaml\n");
+  fs::create_directories(d / "b");
+  const CliResult r = nh("run --config ../a/run.yaml --no-adaptation --steps 3 --out o", d / "b");
+  ASSERT_EQ(r.code, 1) << r.err;  // found and walked (3 steps do not finish the course)
+  const YAML::Node saved = YAML::LoadFile((d / "b" / "o" / "config.yaml").string());
+  EXPECT_EQ(saved["world"]["terrain"]["course"].as<std::string>(),
+            fs::weakly_canonical(d / "a" / "c.yaml").string());
+}
+
 TEST(CliVocab, TheAdaptiveControllerRunsOnFlatGroundWithItsDefaultGait) {
   const fs::path d = scratch();
   ASSERT_EQ(nh("train --steps-per-gait 1 --eval-steps 1 --transition-steps 0 --out w.json", d).code,
