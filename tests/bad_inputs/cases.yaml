@@ -285,13 +285,13 @@ cases:
     exit: 2
     stderr: "V.json: unsupported version 99"
   - id: run-weights-gait-count
-    about: weights trained for two gaits instead of three
+    about: weights trained for two gaits instead of four
     setup:
       - {weights: W.json}
       - {json_set: G.json, from: W.json, pointer: /gaits, value: "[\"wave\", \"tetrapod\"]"}
     argv: [run, --scenario, gap, --weights, G.json, --steps, "2", --out, out]
     exit: 2
-    stderr: "do not match the trained gaits"
+    stderr: "do not match the gaits"
   - id: run-weights-missing-leg
     about: weights without leg L3
     setup:
@@ -324,13 +324,14 @@ cases:
     argv: [run, --scenario, gap, --weights, N.json, --steps, "2", --out, out]
     exit: 2
     stderr: "weights.gain[0]: must be a finite number"
-  - id: run-gait-without-output
-    about: "tripod (no trained output) with the reservoir forward model"
+  - id: run-weights-of-an-older-build
+    about: "weights trained before tripod was (three gaits) on flat ground, whose gait is tripod"
     setup:
       - {weights: W.json}
-    argv: [run, --scenario, flat, --gait, tripod, --weights, W.json, --steps, "2", --out, out]
+      - {json_set: O.json, from: W.json, pointer: /gaits, value: "[\"wave\", \"tetrapod\", \"caterpillar\"]"}
+    argv: [run, --scenario, flat, --weights, O.json, --steps, "2", --out, out]
     exit: 2
-    stderr: "gait 'tripod' has no trained forward-model output"
+    stderr: "(a file from an older neurohex?); make new weights with 'neurohex train --out FILE'"
 
 #-- -- run : YAML config -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -
   - id: config-missing

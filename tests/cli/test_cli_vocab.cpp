@@ -175,6 +175,71 @@ TEST(CliVocab, ASavedConfigRepeatsTheRunFromAnotherFolder) {
   EXPECT_EQ(slurp(d / "b" / "mine" / "series.csv"), slurp(d / "a" / "run" / "series.csv"));
 }
 
+TEST(CliVocab, ACourseFileInAConfigIsRelativeToTheConfig) {
+  const fs::path d = scratch();
+  write(d / "a" / "c.yaml", "sections:\n  - {kind: flat, length_m: 2}\n");
+  write(d / "a" / "run.yaml", "scenario: course\nworld:\n  terrain:\n    course: c.yaml\n");
+  fs::create_directories(d / "b");
+  const CliResult r = nh("run --config ../a/run.yaml --no-adaptation --steps 3 --out o", d / "b");
+  ASSERT_EQ(r.code, 1) << r.err;  // found and walked (3 steps do not finish the course)
+  const YAML::Node saved = YAML::LoadFile((d / "b" / "o" / "config.yaml").string());
+  EXPECT_EQ(saved["world"]["terrain"]["course"].as<std::string>(),
+            fs::weakly_canonical(d / "a" / "c.yaml").string());
+}
+
+TEST(CliVocab, TheAdaptiveControllerRunsOnFlatGroundWithItsDefaultGait) {
+  const fs::path d = scratch();
+  ASSERT_EQ(nh("train --steps-per-gait 1 --eval-steps 1 --transition-steps 0 --out w.json", d).code,
+            0);
+  const auto log = nlohmann::json::parse(slurp(d / "w.json.log.json"));
+  EXPECT_EQ(log.at("gaits"), nlohmann::json({"wave", "tetrapod", "caterpillar", "tripod"}));
+  EXPECT_TRUE(log.at("nrmse").contains("tripod"));
+  const CliResult trained = nh("run --scenario flat --weights w.json --steps 20 --out a", d);
+  ASSERT_EQ(trained.code, 0) << trained.err;
+  EXPECT_EQ(summary(d / "a").at("gait"), "tripod");
+  const CliResult learn = nh("run --scenario flat --learn --steps 20 --out b", d);
+  ASSERT_EQ(learn.code, 0) << learn.err;
+  EXPECT_EQ(summary(d / "b").at("gait"), "tripod");
+}
+
+TEST(CliVocab, ASweepStartedFromAnotherFolderFindsThePathsItsSpecNames) {
+  // Every relative path in a sweep spec is relative to the file that names it: `args:` and
+  // `config:` to the spec, the base config's weights to the base config.
+  const fs::path d = scratch();
+  fs::create_directories(d / "spec" / "base");
+  ASSERT_EQ(
+      nh("train --steps-per-gait 1 --eval-steps 1 --transition-steps 0 --out w.json", d / "spec")
+          .code,
+      0);
+  fs::copy_file(d / "spec" / "w.json", d / "spec" / "base" / "w2.json");
+  write(d / "spec" / "s.yaml",
+        "scenario: gap\nsteps: 3\nargs: [--weights, w.json, --snapshot, '2:shot.png']\n"
+        "seeds: [1]\n");
+  write(d / "spec" / "base" / "b.yaml", "weights: w2.json\n");
+  write(d / "spec" / "c.yaml", "scenario: gap\nsteps: 3\nconfig: base/b.yaml\nseeds: [1]\n");
+  fs::create_directories(d / "elsewhere");
+  const CliResult args = nh("sweep --spec ../spec/s.yaml --out sw --jobs 1", d / "elsewhere");
+  ASSERT_EQ(args.code, 0) << args.err;
+  const CliResult base = nh("sweep --spec ../spec/c.yaml --out sc --jobs 1", d / "elsewhere");
+  ASSERT_EQ(base.code, 0) << base.err;
+  const auto run_config = [](const fs::path& sweep) {
+    for (const auto& e : fs::directory_iterator(sweep / "runs"))
+      return YAML::LoadFile((e.path() / "config.yaml").string());
+    return YAML::Node();
+  };
+  const auto canonical = [](const fs::path& p) { return fs::weakly_canonical(p).string(); };
+  EXPECT_EQ(run_config(d / "elsewhere" / "sw")["weights"].as<std::string>(),
+            canonical(d / "spec" / "w.json"));
+  EXPECT_EQ(run_config(d / "elsewhere" / "sc")["weights"].as<std::string>(),
+            canonical(d / "spec" / "base" / "w2.json"));
+  EXPECT_TRUE(fs::exists(d / "spec" / "shot.png"));
+  // The point ids hash the spec as written: the same sweep started from the spec's own folder
+  // has the same ids (so it resumes), and the same results.
+  const CliResult here = nh("sweep --spec s.yaml --out ../elsewhere/sw --jobs 1", d / "spec");
+  ASSERT_EQ(here.code, 0) << here.err;
+  EXPECT_NE(here.out.find("0 ran, 1 already done"), std::string::npos) << here.out << here.err;
+}
+
 TEST(CliVocab, GaitConfigIsTheRunConfigAndRefusesUnknownAndMisplacedKeys) {
   const fs::path d = scratch();
   write(d / "fast.yaml", "agent:\n  cpg:\n    oscillator:\n      w_cross: 0.3\n");
@@ -247,6 +312,40 @@ TEST(CliVocab, ConfigDefaultsPrintsARunConfigThatRuns) {
   write(d / "defaults.yaml", r.out);
   EXPECT_EQ(nh("run --config defaults.yaml --steps 3 --ablation pure_cpg --out o", d).code, 0);
   EXPECT_EQ(nh("gait --gait wave --config defaults.yaml", d).code, 0);
+}
+
+TEST(CliVocab, ConfigKeysTheDocsNameExist) {
+  // Every run-config key a document names in backticks (`agent.…`, `world.…`, and the retired
+  // `controller.…`) is a key of `neurohex config --defaults`.
+  const fs::path d = scratch();
+  const CliResult r = nh("config --defaults", d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const YAML::Node defaults = YAML::Load(r.out);
+  const std::regex key(R"(`((?:agent|world|controller)\.[a-z0-9_]+(?:\.[a-z0-9_]+)*)`)");
+  int checked = 0;
+  std::vector<fs::path> docs = {fs::path(NEUROHEX_SOURCE_DIR) / "README.md"};
+  for (const auto& e : fs::directory_iterator(fs::path(NEUROHEX_SOURCE_DIR) / "docs"))
+    if (e.path().extension() == ".md") docs.push_back(e.path());
+  for (const auto& doc : docs) {
+    const std::string text = slurp(doc);
+    for (std::sregex_iterator it(text.begin(), text.end(), key), end; it != end; ++it) {
+      const std::string dotted = (*it)[1];
+      YAML::Node node = YAML::Clone(defaults);  // reset() rebinds; = would assign into the tree
+      bool found = true;
+      std::size_t start = 0;
+      while (found) {
+        const auto dot = dotted.find('.', start);
+        const std::string part = dotted.substr(start, dot - start);
+        found = node.IsMap() && node[part];
+        if (found) node.reset(node[part]);
+        if (dot == std::string::npos) break;
+        start = dot + 1;
+      }
+      EXPECT_TRUE(found) << doc.filename() << " names `" << dotted << "`, not a config key";
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 10);
 }
 
 TEST(CliVocab, CliDefaultsAreTheLibraryDefaults) {
