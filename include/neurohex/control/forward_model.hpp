@@ -4,7 +4,7 @@
 /// leg's efference copy (its clamped CTr premotor signal) predicts the preprocessed foot signal
 /// d(t) of foot_signal.hpp; the mismatch e = d − ŷ, low-passed to ē, is what the reflexes use.
 ///
-/// One output per trained gait (wave, tetrapod, caterpillar); the active gait selects the
+/// One output per trained gait (wave, tetrapod, caterpillar, tripod); the active gait selects the
 /// output (gated readout) or the outputs are summed (the paper's protocol), by the reservoir's
 /// ReadoutMode. For the ablation of model.md §7(d) the reservoir can be replaced by a *template*
 /// predictor: the CPG's own stance flag, delayed by a fixed lag and low-passed like d.
