@@ -1,28 +1,27 @@
-#Bad inputs to the `neurohex` CLI and what they must get.
+# Bad inputs to the `neurohex` CLI and what they must get.
 #
-#Each case runs `neurohex ARGV` in a fresh, empty folder(so file names are relative) after
-#its `setup` steps, and must exit with `exit` (2 = bad input; never 1, never a signal), write
-#nothing to stdout and have `stderr` as a substring of its standard error.
-#tests / bad_inputs / test_bad_inputs.cpp runs them all; scripts / bad - inputs - doc prints
-#docs / bad - inputs.md from them(the test checks that the doc names every id).
+# Each case runs `neurohex ARGV` in a fresh, empty folder (so file names are relative) after
+# its `setup` steps, and must exit with `exit` (2 = bad input; never 1, never a signal), write
+# nothing to stdout and have `stderr` as a substring of its standard error.
+# tests/bad_inputs/test_bad_inputs.cpp runs them all; scripts/bad-inputs-doc prints
+# docs/bad-inputs.md from them (the test checks that the doc names every id).
 #
-#setup steps(in order, names relative to the case's folder):
-#{write : NAME, text : TEXT } a text file
-#{write : NAME, hex : "00ff..." } a file of raw bytes
-#{mkdir : NAME } a folder
-#{weights : NAME } a valid weights file(neurohex train, 1 step per
-#gait; made once per build and copied)
-#{neurohex : [ARGS...] } run neurohex ARGS(must exit 0)
-#{truncate : NAME, from : SRC, bytes : N } the first N bytes of SRC
-#{json_set : NAME, from : SRC, pointer : / a / 0, value : JSON }
-#SRC with the JSON value at the pointer replaced
-#{json_remove : NAME, from : SRC, pointer : / a } SRC without the member at the pointer
-#{fifo : NAME } a FIFO(named pipe); must still be one after
-#{symlink : NAME, to : TARGET } a symbolic link(may dangle); must still be one
-#In argv and setup, \
-    {data } is the folder of the AMOS - II recordings($NEUROHEX_DATA_DIR / amos2 - ...).
+# setup steps (in order, names relative to the case's folder):
+#   {write: NAME, text: TEXT}                   a text file
+#   {write: NAME, hex: "00ff..."}               a file of raw bytes
+#   {mkdir: NAME}                               a folder
+#   {weights: NAME}                             a valid weights file (neurohex train, 1 step per
+#                                               gait; made once per build and copied)
+#   {neurohex: [ARGS...]}                       run neurohex ARGS (must exit 0)
+#   {truncate: NAME, from: SRC, bytes: N}       the first N bytes of SRC
+#   {json_set: NAME, from: SRC, pointer: /a/0, value: JSON}
+#                                               SRC with the JSON value at the pointer replaced
+#   {json_remove: NAME, from: SRC, pointer: /a} SRC without the member at the pointer
+#   {fifo: NAME}                                a FIFO (named pipe); must still be one after
+#   {symlink: NAME, to: TARGET}                 a symbolic link (may dangle); must still be one
+# In argv and setup, {data} is the folder of the AMOS-II recordings ($NEUROHEX_DATA_DIR/amos2-...).
 cases:
-#-- -- the command line itself -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- --
+  # ---- the command line itself ------------------------------------------------------------
   - id: no-subcommand
     about: no sub-command at all
     argv: []
@@ -34,7 +33,7 @@ cases:
     exit: 2
     stderr: "neurohex fly: unknown command; valid: "
 
-#-- -- changes of the body, the senses and the ground(run -- change, adapt) -- -- -- -- -- -- -
+  # ---- changes of the body, the senses and the ground (run --change, adapt) -------------
   - id: change-unknown-kind
     about: a change kind that does not exist
     argv: [run, --no-adaptation, --change, wobble:1]
@@ -106,7 +105,7 @@ cases:
     exit: 2
     stderr: "--change is required"
 
-#-- -- run : options -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -
+  # ---- run: options -----------------------------------------------------------------------
   - id: run-unknown-option
     about: an option run does not have
     argv: [run, --frobnicate, --no-adaptation]
@@ -207,7 +206,7 @@ cases:
     exit: 2
     stderr: "nodir/run.mp4"
 
-#-- -- run : weights -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -
+  # ---- run: weights -----------------------------------------------------------------------
   - id: run-adaptive-no-weights
     about: the adaptive controller without --weights
     argv: [run, --scenario, gap, --steps, "2", --out, out]
@@ -333,7 +332,7 @@ cases:
     exit: 2
     stderr: "(a file from an older neurohex?); make new weights with 'neurohex train --out FILE'"
 
-#-- -- run : YAML config -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -
+  # ---- run: YAML config -------------------------------------------------------------------
   - id: config-missing
     about: "--config names no file"
     argv: [run, --no-adaptation, --steps, "2", --config, nope.yaml, --out, out]
@@ -467,7 +466,7 @@ cases:
     exit: 2
     stderr: "key 'foot_force_mean' cannot read 'maybe' as true/false"
 
-#-- -- train -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- --
+  # ---- train ------------------------------------------------------------------------------
   - id: train-no-out
     about: train without --out
     argv: [train]
@@ -508,8 +507,7 @@ cases:
     exit: 2
     stderr: "unknown key 'gravity'"
 
-#-- -- fm eval / \
-    fm predict -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -
+  # ---- fm eval / fm predict ---------------------------------------------------------------
   - id: fm-no-subcommand
     about: fm without eval or predict
     argv: [fm]
@@ -700,7 +698,7 @@ cases:
     exit: 2
     stderr: "nodir/p.txt"
 
-#-- -- gait -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -
+  # ---- gait -------------------------------------------------------------------------------
   - id: gait-nothing
     about: gait without --gait or --mi
     argv: [gait]
@@ -770,7 +768,7 @@ cases:
     exit: 2
     stderr: "nodir/g.csv: folder nodir does not exist"
 
-#-- -- limits -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -
+  # ---- limits -----------------------------------------------------------------------------
   - id: limits-no-scenario
     about: limits without --scenario
     argv: [limits]
@@ -814,7 +812,7 @@ cases:
     exit: 2
     stderr: "W.json: not valid JSON"
 
-#-- -- reproduce -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- --
+  # ---- reproduce --------------------------------------------------------------------------
   - id: reproduce-no-out
     about: reproduce without --out
     argv: [reproduce, --quick]
@@ -854,7 +852,7 @@ cases:
     exit: 2
     stderr: "--out rep: cannot create"
 
-#-- -- sweep -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- --
+  # ---- sweep ------------------------------------------------------------------------------
   - id: sweep-no-spec
     about: sweep without --spec
     argv: [sweep, --out, sw]
@@ -981,7 +979,7 @@ cases:
     exit: 2
     stderr: "--out file.txt/merged: cannot create the folder"
 
-#-- -- second hardening round : write targets that are not regular files -- -- -- -- -- -- -- -- -- -- -
+  # ---- second hardening round: write targets that are not regular files ---------------------
   - id: gait-csv-fifo
     about: "gait --csv onto a FIFO (refused: an atomic writer would replace it with a file)"
     setup:
@@ -1066,8 +1064,7 @@ cases:
     exit: 2
     stderr: "out/summary.json: exists and is a FIFO"
 
-#-- -- height - \
-    field limits -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- --
+  # ---- height-field limits ------------------------------------------------------------------
   - id: run-uneven-cell-1e-9
     about: "uneven_cell_m 1e-9 (rows × cols overflowed int: a segfault)"
     setup:
@@ -1097,7 +1094,7 @@ cases:
     exit: 2
     stderr: "uneven_smoothing_m = 1 over cells of 0.003 m"
 
-#-- -- duplicate YAML keys -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- --
+  # ---- duplicate YAML keys ------------------------------------------------------------------
   - id: config-duplicate-key
     about: "a config with seed twice (the first won silently)"
     setup:
@@ -1134,7 +1131,7 @@ cases:
     exit: 2
     stderr: "s.yaml:3:1: duplicate key 'steps'"
 
-#-- -- sweep parameters that the run's command line would override ---------------------------
+  # ---- sweep parameters that the run's command line would override ---------------------------
   - id: sweep-parameter-steps
     about: "sweeping steps while the spec sets steps: (every run got --steps 3)"
     setup:
@@ -1178,8 +1175,7 @@ cases:
     exit: 2
     stderr: "key 'args' holds --seed, which the sweep passes to every run itself"
 
-#-- -- duplicate points, \
-    reused and obstructed sweep folders -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -
+  # ---- duplicate points, reused and obstructed sweep folders ---------------------------------
   - id: sweep-seeds-duplicate
     about: "seeds: [1, 1] (reported 2 ran, wrote one row)"
     setup:
@@ -1222,7 +1218,7 @@ cases:
     exit: 2
     stderr: "--out S: cannot create the folder S/runs"
 
-#-- -- loaded networks outside their range -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -
+  # ---- loaded networks outside their range ---------------------------------------------------
   - id: fm-predict-model-state-huge
     about: "a model whose reservoir state is 1e308 (a tanh state lies in [-1, 1]; predicted -nan, exit 0)"
     setup:
@@ -1272,8 +1268,7 @@ cases:
     exit: 2
     stderr: "last read: '\\xff'"
 
-#-- -- weights : unknown keys, \
-    the recorded controller -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -
+  # ---- weights: unknown keys, the recorded controller -----------------------------------------
   - id: run-weights-extra-leg
     about: "weights with a seventh leg R7"
     setup:
@@ -1331,7 +1326,7 @@ cases:
     exit: 2
     stderr: "agent.forward_model.esn.reservoir.size: trained 30, this run 10"
 
-#-- -- in - range values that MuJoCo's compiler refused with raw text about the generated MJCF ----
+  # ---- in-range values that MuJoCo's compiler refused with raw text about the generated MJCF ----
   - id: run-robot-segment-mass-tiny
     about: "segment_mass_kg 1e-9 (MuJoCo: body mass is too small … Object name = R2_tibia)"
     setup:
@@ -1388,8 +1383,7 @@ cases:
     argv: [run, --scenario, stairs, --no-adaptation, --steps, "3", --config, c.yaml, --out, out]
     exit: 2
     stderr: "stairs_rise_m = 1e-12 is outside the allowed range [0.001, 0.3]"
-#-- -- one vocabulary : ablations, config keys, \
-    run folders -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- --
+  # ---- one vocabulary: ablations, config keys, run folders --------------------------------
   - id: run-ablation-unknown
     about: "--ablation with a name that does not exist"
     argv: [run, --scenario, gap, --ablation, reflex, --steps, "2", --out, out]
@@ -1421,8 +1415,7 @@ cases:
     argv: [config]
     exit: 2
     stderr: "give --defaults"
-#-- -- courses(run -- scenario course, \
-               neurohex course) -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -
+  # ---- courses (run --scenario course, neurohex course) -----------------------------------
   - id: run-course-without-scenario
     about: --course with another scenario
     argv: [run, --scenario, flat, --course, mixed, --no-adaptation, --steps, "2", --out, out]
@@ -1485,7 +1478,7 @@ cases:
     argv: [course, --seed, "1"]
     exit: 2
     stderr: "--course is required"
-#-- -- mjcf -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -- -
+  # ---- mjcf ---------------------------------------------------------------------------------
   - id: mjcf-no-out
     about: mjcf without the file to write
     argv: [mjcf, --scenario, gap]
