@@ -12,8 +12,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// CTest runs this file's tests in parallel processes: each gets its own folder.
+fs::path test_folder() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return fs::temp_directory_path() / "neurohex_test_weights_sensor_check" / info->name();
+}
+
 struct TrainedFile {
-  fs::path dir = fs::temp_directory_path() / "neurohex_test_weights_sensor_check";
+  fs::path dir = test_folder();
   fs::path path = dir / "w.json";
   TrainResult result;
 
