@@ -12,3 +12,11 @@ endforeach()
 if(TARGET bench_sim)
   target_link_libraries(bench_sim PRIVATE neurohex_cpg neurohex_experiment)  # CPG loop, default gait
 endif()
+# The course scenes: contact filter on and off (sim/course_contact_filter.hpp).
+if(TARGET neurohex_sim AND TARGET neurohex_experiment)
+  add_executable(bench_course bench_course.cpp)
+  target_link_libraries(bench_course PRIVATE neurohex_sim neurohex_cpg neurohex_experiment
+                                             benchmark::benchmark)
+  add_test(NAME bench_course_runs COMMAND bench_course --benchmark_min_time=0.001)
+  set_tests_properties(bench_course_runs PROPERTIES LABELS bench TIMEOUT 300)
+endif()

@@ -25,19 +25,16 @@ bool sees_riser(const GaitSelectorParams& p, const GaitSelectorInput& in) {
   return std::ranges::max(in.range) >= p.range_enter;
 }
 
-// Both front legs lost ground while the middle and hind legs stand firm: an edge across the
-// path, not the leg-by-leg losses of uneven ground.
-bool front_lost_ground(const GaitSelectorParams& p, const GaitSelectorInput& in) {
-  double front = 1e9, rest = 0.0;
+// Both front legs lost ground in stance while the body pitches nose-down: the front of the
+// body sinks into an edge across the path. On uneven ground the front legs also lose ground
+// together now and then, but the body stays within a few degrees of level there.
+bool front_dropped(const GaitSelectorParams& p, const GaitSelectorInput& in, double pitch_deg) {
+  double front = 1e9;
   for (const Leg leg : kAllLegs) {
-    const double a = in.drive_prev[static_cast<std::size_t>(leg_index(leg))];
-    if (is_front(leg)) {
-      front = std::min(front, a);
-    } else {
-      rest = std::max(rest, a);
-    }
+    if (is_front(leg))
+      front = std::min(front, in.drive_prev[static_cast<std::size_t>(leg_index(leg))]);
   }
-  return front >= p.gap_enter && rest < p.quiet_drive;
+  return front >= p.gap_enter && pitch_deg < -p.gap_pitch_deg;
 }
 
 bool legs_quiet(const GaitSelectorParams& p, const GaitSelectorInput& in) {
@@ -89,6 +86,7 @@ void GaitSelectorParams::validate(const std::string& where) const {
   require_in(where, "pitch_enter_deg", pitch_enter_deg, 0.0, kMaxPitchDeg, Bounds::OpenLow);
   require_in(where, "pitch_level_deg", pitch_level_deg, 0.0, pitch_enter_deg, Bounds::OpenLow);
   require_in(where, "gap_enter", gap_enter, 0.0, kMaxDrive, Bounds::OpenLow);
+  require_in(where, "gap_pitch_deg", gap_pitch_deg, 0.0, kMaxPitchDeg);
   require_in(where, "quiet_drive", quiet_drive, 0.0, gap_enter, Bounds::OpenLow);
   require_in(where, "confirm_steps", confirm_steps, 1, kMaxHoldSteps);
   require_in(where, "climb_hold_steps", climb_hold_steps, 1, kMaxHoldSteps);
@@ -115,7 +113,7 @@ GaitSelectorOutput gait_selector_step(const GaitSelectorParams& p, GaitSelectorS
   const bool nose_up = pitch_deg > p.pitch_enter_deg;
   // Climbing has priority: a riser ahead or a nose-up body, from cruise or from the gap mode.
   s.enter_climb_count = (riser || nose_up) ? s.enter_climb_count + 1 : 0;
-  const bool gap_cond = front_lost_ground(p, in) && !riser;
+  const bool gap_cond = front_dropped(p, in, pitch_deg);
   s.enter_gap_count = gap_cond ? s.enter_gap_count + 1 : 0;
   GaitSelectorOutput out;
   if (s.behaviour != Behaviour::Climb && s.enter_climb_count >= p.confirm_steps) {

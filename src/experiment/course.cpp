@@ -24,7 +24,7 @@ double median(std::vector<double> v) {
 }
 
 RunResult run_oracle(const RunConfig& c) {
-  const control::GaitSelectorParams gaits;
+  const control::GaitSelectorParams& gaits = c.gait_selector;  // the same gaits as auto
   OracleAgent oracle(make_adaptive_agent(c, gaits.cruise_gait),
                      sim::load_course(c.world.terrain.course), gaits);
   RunOptions o;

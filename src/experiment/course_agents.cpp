@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <fstream>
 #include <utility>
 
 #include "neurohex/core/error.hpp"
@@ -48,8 +49,37 @@ std::unique_ptr<AdaptiveAgent> make_adaptive_agent(const RunConfig& config, cpg:
   return std::unique_ptr<AdaptiveAgent>(adaptive);
 }
 
+namespace {
+
+// The gaits a weights file has forward models for (its "gaits" list), read before the file is
+// loaded so that a file without a gait the selector walks is named with that gait.
+void require_selector_gaits(const std::string& path, const control::GaitSelectorParams& p) {
+  std::ifstream in(path);
+  nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
+  if (doc.is_discarded() || !doc.is_object() || !doc.contains("gaits") ||
+      !doc["gaits"].is_array()) {
+    return;  // not readable as weights: the weights loader names the problem
+  }
+  for (const auto b :
+       {control::Behaviour::Cruise, control::Behaviour::Gap, control::Behaviour::Climb}) {
+    const std::string gait(cpg::gait_name(control::behaviour_gait(p, b)));
+    if (std::ranges::find(doc["gaits"], nlohmann::json(gait)) == doc["gaits"].end()) {
+      throw InputError(fmt::format(
+          "{}: gaits = {} lack {}, which --gait auto walks in its {} mode; make weights that "
+          "cover every gait with 'neurohex train --out {}'",
+          path, doc["gaits"].dump(), gait, control::behaviour_name(b), path));
+    }
+  }
+}
+
+}  // namespace
+
 std::unique_ptr<Agent> make_auto_agent(const RunConfig& config) {
-  const control::GaitSelectorParams params;
+  const control::GaitSelectorParams& params = config.gait_selector;
+  params.validate("gait_selector");
+  if (config.needs_weights() && !config.weights.empty()) {
+    require_selector_gaits(config.weights, params);
+  }
   return std::make_unique<AutoAgent>(make_adaptive_agent(config, params.cruise_gait), params);
 }
 

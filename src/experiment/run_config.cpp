@@ -34,7 +34,7 @@ cpg::Gait default_gait(sim::TerrainKind scenario) {
 }
 
 cpg::Gait RunConfig::resolved_gait() const {
-  if (gait == kAutoGait) return control::GaitSelectorParams{}.cruise_gait;  // the start gait
+  if (gait == kAutoGait) return gait_selector.cruise_gait;  // the start gait
   return gait.empty() ? default_gait(scenario) : cpg::parse_gait(gait);
 }
 
@@ -57,6 +57,7 @@ void RunConfig::validate(std::string_view where) const {
   sim::require_onsets_before(world.changes, static_cast<double>(resolved_steps()) * kControlStepS,
                              w + ".world.changes (--change)");
   agent.validate(w + ".agent");
+  gait_selector.validate(w + ".gait_selector");
   if (needs_weights() && weights.empty()) {
     throw InputError(
         "an adaptive run needs trained forward models: make them with 'neurohex train --out "

@@ -10,6 +10,7 @@ add_library(neurohex_sim
   changes.cpp
   success.cpp
   course.cpp
+  course_contact_filter.cpp
   scene_export.cpp
   world_state.cpp)
 target_link_libraries(neurohex_sim PUBLIC neurohex_core mujoco::mujoco)

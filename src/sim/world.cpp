@@ -8,6 +8,7 @@
 
 #include "neurohex/core/validate.hpp"
 #include "neurohex/sim/course.hpp"
+#include "neurohex/sim/course_contact_filter.hpp"
 #include "neurohex/sim/mjcf.hpp"
 
 namespace neurohex::sim {
@@ -81,6 +82,7 @@ World::World(const WorldParams& params) : params_(params) {
   params_.validate("world");
   faults_ = FaultInjector(params_.faults);
   install_mujoco_handlers();
+  if (params_.terrain.kind == TerrainKind::Course) install_terrain_contact_filter();
   layout_ = terrain_layout(params_.terrain);
   model_ = load_model_from_string(scene_mjcf(params_.robot, params_.sensors, params_.terrain));
   data_ = make_data(model_.get());

@@ -1484,3 +1484,19 @@ cases:
     argv: [mjcf, --scenario, flat, --out, missing/scene.xml]
     exit: 2
     stderr: "missing"
+  # ---- course helper: --gait auto and its selector ------------------------------------------
+  - id: auto-weights-lack-a-gait
+    about: "--gait auto with weights whose forward models lack a gait the selector walks"
+    setup:
+      - {weights: w.json}
+      - {json_set: w2.json, from: w.json, pointer: /gaits, value: ["wave", "tetrapod"]}
+    argv: [run, --scenario, course, --course, mixed, --gait, auto, --weights, w2.json, --steps, "2", --out, out]
+    exit: 2
+    stderr: "lack caterpillar, which --gait auto walks in its gap mode; make weights that cover every gait with 'neurohex train --out w2.json'"
+  - id: auto-selector-bad-threshold
+    about: a selector threshold out of range in the run config
+    setup:
+      - {write: c.yaml, text: "gait_selector:\n  gap_pitch_deg: 120\n"}
+    argv: [run, --scenario, course, --course, mixed, --gait, auto, --forward-model, template, --config, c.yaml, --steps, "2", --out, out]
+    exit: 2
+    stderr: "gait_selector: gap_pitch_deg = 120 is outside"

@@ -1,11 +1,15 @@
 // Courses: presets, extents, the layout the success judge uses, the YAML format's bad inputs,
 // and the MuJoCo scene they build.
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include "neurohex/core/error.hpp"
 #include "neurohex/sim/course.hpp"
+#include "neurohex/sim/course_contact_filter.hpp"
 #include "neurohex/sim/success.hpp"
 #include "neurohex/sim/world.hpp"
 
@@ -125,6 +129,54 @@ TEST(Course, BuildsOneSceneWithSeededFields) {
   EXPECT_TRUE(varied);
   EXPECT_GE(mj_name2id(a.model(), mjOBJ_GEOM, "c5_obstacle"), 0);
   EXPECT_LT(a.start().x_m, 0.0) << "the robot starts behind the course";
+}
+
+}  // namespace
+}  // namespace neurohex::sim
+
+namespace neurohex::sim {
+namespace {
+
+// The terrain contact filter skips only pairs that cannot touch: a course walked with it gives
+// bit-identical states and contacts to one walked without it.
+TEST(CourseContactFilter, SkipsOnlyPairsThatCannotTouch) {
+  WorldParams p;
+  p.terrain.kind = TerrainKind::Course;
+  p.terrain.course = "mixed";
+  const auto walk = [&](bool filter) {
+    World world(p);  // installs the filter
+    mjcb_contactfilter = filter ? terrain_contact_filter : nullptr;
+    world.reset(3);
+    std::vector<double> trace;
+    for (int t = 0; t < 400; ++t) {
+      MotorCommand c = world.stand_command();
+      for (std::size_t j = 0; j + 1 < c.target_rad.size(); ++j) {
+        c.target_rad[j] += 0.4 * std::sin(0.3 * t + 1.7 * static_cast<double>(j));
+      }
+      world.step(c);
+      const mjData* d = world.data();
+      for (int i = 0; i < world.model()->nq; ++i) trace.push_back(d->qpos[i]);
+      trace.push_back(d->ncon);
+    }
+    mjcb_contactfilter = terrain_contact_filter;
+    return trace;
+  };
+  const auto with = walk(true), without = walk(false);
+  ASSERT_EQ(with.size(), without.size());
+  EXPECT_EQ(with, without);  // exact: the same contacts in the same order
+
+  // It does skip: the far end of the course cannot touch the robot at the start.
+  World world(p);
+  world.reset(3);
+  const mjModel* m = world.model();
+  const int foot = mj_name2id(m, mjOBJ_GEOM, "R1_foot");
+  const int far = mj_name2id(m, mjOBJ_GEOM, "c7_stair2");
+  const int near = mj_name2id(m, mjOBJ_GEOM, "lead_in");
+  ASSERT_GE(foot, 0);
+  ASSERT_GE(far, 0);
+  ASSERT_GE(near, 0);
+  EXPECT_EQ(terrain_contact_filter(m, world.data(), foot, far), 1);
+  EXPECT_EQ(terrain_contact_filter(m, world.data(), near, foot), 0);
 }
 
 }  // namespace

@@ -7,11 +7,12 @@
 ///    ≥ `range_enter` for `confirm_steps` steps in a row), or the body pitches nose-up by more
 ///    than `pitch_enter_deg`. It ends when nothing has been seen (range < `range_exit`) and the
 ///    body has been level (|pitch| < `pitch_level_deg`) for `climb_hold_steps` steps.
-///  - **gap** (caterpillar gait, gap backbone): the front legs lose ground in stance — the mean
-///    of R1's and L1's stance drives A_prev reaches `gap_enter` — while nothing is seen ahead
-///    (a step down behind an obstacle also unloads the front legs, but the body then pitches
-///    nose-down). It ends after `gap_hold_steps` steps in which every leg's A_prev stayed below
-///    `quiet_drive`.
+///  - **gap** (caterpillar gait, gap backbone): both front legs lose ground in stance (R1's and
+///    L1's stance drives A_prev ≥ `gap_enter`) while the body pitches nose-down by more than
+///    `gap_pitch_deg` (the front sinks into the edge; on uneven ground legs lose ground too,
+///    but the body stays nearly level). Entered from cruise only (a step down behind an
+///    obstacle happens in the climb mode). It ends after `gap_hold_steps` steps in which every
+///    leg's A_prev stayed below `quiet_drive`.
 ///  - **cruise** (tetrapod, no backbone control): everything else, and where a mode ends.
 ///
 /// Hysteresis: a mode is entered only after its condition held `confirm_steps` steps, and left
@@ -47,11 +48,15 @@ struct GaitSelectorParams {
   double range_exit = 0.05;      ///< below this nothing is seen
   double pitch_enter_deg = 8.0;  ///< nose-up body pitch that means climbing
   double pitch_level_deg = 4.0;  ///< |pitch| below this is level
-  double gap_enter = 25.0;       ///< mean front A_prev (the gap backbone's own trigger)
-  double quiet_drive = 10.0;     ///< every leg's A_prev below this = firm ground
-  int confirm_steps = 5;         ///< a condition must hold this long to switch (0.19 s)
-  int climb_hold_steps = 270;    ///< level and nothing seen this long ends climbing (10 s)
-  int gap_hold_steps = 540;      ///< quiet legs this long end the gap mode (20 s)
+  double gap_enter = 25.0;       ///< both front legs' A_prev (the gap backbone's trigger)
+  /// Nose-down pitch that, with both front legs losing ground, means a gap [measured: the body
+  /// pitched 10–20° nose-down as the front legs reached the 0.15 m gap; on uneven ground
+  /// (±3 and ±4 cm, tetrapod, seeds 1–3) never more than 5.3°].
+  double gap_pitch_deg = 8.0;
+  double quiet_drive = 10.0;   ///< every leg's A_prev below this = firm ground
+  int confirm_steps = 5;       ///< a condition must hold this long to switch (0.19 s)
+  int climb_hold_steps = 270;  ///< level and nothing seen this long ends climbing (10 s)
+  int gap_hold_steps = 540;    ///< quiet legs this long end the gap mode (20 s)
 
   void validate(const std::string& where) const;
 
@@ -65,6 +70,7 @@ struct GaitSelectorParams {
     v("pitch_enter_deg", pitch_enter_deg);
     v("pitch_level_deg", pitch_level_deg);
     v("gap_enter", gap_enter);
+    v("gap_pitch_deg", gap_pitch_deg);
     v("quiet_drive", quiet_drive);
     v("confirm_steps", confirm_steps);
     v("climb_hold_steps", climb_hold_steps);

@@ -16,6 +16,7 @@
 ///   agent: { cpg: {...}, forward_model: {...}, integrator: {...}, reflexes: {...},
 ///            gap: {...}, climb: {...}, behaviours: {...},
 ///            ablation: {adaptation: true, reflexes: true, backbone: true} }
+///   gait_selector: { range_enter: 0.3, gap_pitch_deg: 8, ... }   # gait: auto (docs/course.md)
 /// @endcode
 #include <cstdint>
 #include <optional>
@@ -23,6 +24,7 @@
 #include <string_view>
 
 #include "neurohex/control/controller.hpp"
+#include "neurohex/control/gait_selector.hpp"
 #include "neurohex/cpg/gait.hpp"
 #include "neurohex/experiment/cpg_agent.hpp"
 #include "neurohex/sim/world.hpp"
@@ -53,6 +55,8 @@ struct RunConfig {
   double contact_threshold = 0.25;  ///< [choose] see contact_agreement.hpp
   sim::WorldParams world;           ///< world.terrain.kind is overwritten by `scenario`
   AgentConfig agent;
+  /// `gait: auto` only: the behaviour selector's thresholds (control/gait_selector.hpp).
+  control::GaitSelectorParams gait_selector;
 
   /// The gait actually used.
   cpg::Gait resolved_gait() const;
@@ -75,6 +79,7 @@ struct RunConfig {
     v("contact_threshold", contact_threshold);
     v("world", world);
     v("agent", agent);
+    v("gait_selector", gait_selector);
   }
 };
 
