@@ -4,8 +4,9 @@
 //
 // tests/control/data/selector_frames.csv is the selector's input of every step of
 //   neurohex run --scenario course --course mixed --gait auto --weights W --seed 1
-// (W = neurohex train --out W --seed 1): range.left, range.right, pitch_deg and A_prev of the
-// six legs from its series.csv, with the gait the run walked in the next step.
+// (W = neurohex train --out W --seed 1): from its series.csv, the step's sensor frame
+// (range.left, range.right, pitch_deg of the row before: the series logs the frame each world
+// step returns) and the controller's A_prev of the six legs, with the gait the run chose.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -53,12 +54,15 @@ TEST(GaitSelector, RecordedFramesAloneGiveTheRecordedRunsGaits) {
   GaitSelectorState s;
   std::vector<std::string> changes;
   int mismatches = 0;
-  for (const auto& f : frames) {
-    const auto out = gait_selector_step(p, s, f.in);
+  std::size_t first_mismatch = 0;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const auto out = gait_selector_step(p, s, frames[i].in);
     if (out.changed) changes.emplace_back(cpg::gait_name(out.gait));
-    mismatches += std::string(cpg::gait_name(out.gait)) != f.gait;
+    if (std::string(cpg::gait_name(out.gait)) != frames[i].gait && mismatches++ == 0) {
+      first_mismatch = i;
+    }
   }
-  EXPECT_EQ(mismatches, 0);
+  EXPECT_EQ(mismatches, 0) << "first at frame " << first_mismatch;
   // The run went tetrapod → caterpillar (gap) → tetrapod → wave (obstacle) … as the frames say.
   ASSERT_GE(changes.size(), 2u);
   EXPECT_NE(std::find(changes.begin(), changes.end(), "caterpillar"), changes.end());
@@ -91,17 +95,25 @@ TEST(GaitSelector, OneNoisyStepDoesNotSwitch) {
   EXPECT_EQ(out.gait, cpg::Gait::Tetrapod);
 }
 
-TEST(GaitSelector, BothFrontLegsLosingGroundMeanAGapOneLegDoesNot) {
+TEST(GaitSelector, BothFrontLegsDroppingNoseDownMeanAGap) {
   const GaitSelectorParams p;
   GaitSelectorState s;
-  GaitSelectorInput one_leg, front;
+  GaitSelectorInput one_leg, level, nose_down;
   one_leg.drive_prev[static_cast<std::size_t>(leg_index(Leg::R1))] = 100;
+  one_leg.pitch_rad = -15.0 * std::numbers::pi / 180.0;
   for (int j = 0; j < 3 * p.confirm_steps; ++j) gait_selector_step(p, s, one_leg);
   EXPECT_EQ(s.behaviour, Behaviour::Cruise);
-  front = one_leg;
-  front.drive_prev[static_cast<std::size_t>(leg_index(Leg::L1))] = 100;
+  // Both front legs lose ground with the body level: uneven ground, not a gap.
+  level = one_leg;
+  level.drive_prev[static_cast<std::size_t>(leg_index(Leg::L1))] = 100;
+  level.pitch_rad = -0.5 * p.gap_pitch_deg * std::numbers::pi / 180.0;
+  for (int j = 0; j < 3 * p.confirm_steps; ++j) gait_selector_step(p, s, level);
+  EXPECT_EQ(s.behaviour, Behaviour::Cruise);
+  // ... and with the front sinking nose-down past gap_pitch_deg: a gap.
+  nose_down = level;
+  nose_down.pitch_rad = -1.5 * p.gap_pitch_deg * std::numbers::pi / 180.0;
   GaitSelectorOutput out;
-  for (int j = 0; j < p.confirm_steps; ++j) out = gait_selector_step(p, s, front);
+  for (int j = 0; j < p.confirm_steps; ++j) out = gait_selector_step(p, s, nose_down);
   EXPECT_EQ(out.gait, cpg::Gait::Caterpillar);
   EXPECT_EQ(out.backbone, BackboneMode::Gap);
   EXPECT_EQ(out.cause, SelectorCause::FrontDrive);
