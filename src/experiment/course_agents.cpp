@@ -49,10 +49,6 @@ std::unique_ptr<AdaptiveAgent> make_adaptive_agent(const RunConfig& config, cpg:
   return std::unique_ptr<AdaptiveAgent>(adaptive);
 }
 
-namespace {
-
-// The gaits a weights file has forward models for (its "gaits" list), read before the file is
-// loaded so that a file without a gait the selector walks is named with that gait.
 void require_selector_gaits(const std::string& path, const control::GaitSelectorParams& p) {
   std::ifstream in(path);
   nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
@@ -71,8 +67,6 @@ void require_selector_gaits(const std::string& path, const control::GaitSelector
     }
   }
 }
-
-}  // namespace
 
 std::unique_ptr<Agent> make_auto_agent(const RunConfig& config) {
   const control::GaitSelectorParams& params = config.gait_selector;

@@ -9,6 +9,7 @@
 #include "neurohex/control/gait_selector.hpp"
 #include "neurohex/core/config.hpp"
 #include "neurohex/core/validate.hpp"
+#include "neurohex/experiment/course_agents.hpp"
 
 namespace neurohex::experiment {
 
@@ -58,6 +59,9 @@ void RunConfig::validate(std::string_view where) const {
                              w + ".world.changes (--change)");
   agent.validate(w + ".agent");
   gait_selector.validate(w + ".gait_selector");
+  if (gait == kAutoGait && needs_weights() && std::filesystem::exists(weights)) {
+    require_selector_gaits(weights, gait_selector);  // before the weights loader's message
+  }
   if (needs_weights() && weights.empty()) {
     throw InputError(
         "an adaptive run needs trained forward models: make them with 'neurohex train --out "

@@ -1489,7 +1489,7 @@ cases:
     about: "--gait auto with weights whose forward models lack a gait the selector walks"
     setup:
       - {weights: w.json}
-      - {json_set: w2.json, from: w.json, pointer: /gaits, value: ["wave", "tetrapod"]}
+      - {json_set: w2.json, from: w.json, pointer: /gaits, value: "[\"wave\", \"tetrapod\"]"}
     argv: [run, --scenario, course, --course, mixed, --gait, auto, --weights, w2.json, --steps, "2", --out, out]
     exit: 2
     stderr: "lack caterpillar, which --gait auto walks in its gap mode; make weights that cover every gait with 'neurohex train --out w2.json'"

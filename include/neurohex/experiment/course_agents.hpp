@@ -92,6 +92,12 @@ class OracleAgent final : public SwitchingAgent, public StepObserver {
   control::Behaviour behaviour_ = control::Behaviour::Cruise;
 };
 
+/// Throws InputError (naming the file, the gait, the mode and `neurohex train`) when the weights
+/// file's "gaits" lack a gait the selector walks; read before the file is loaded, so the message
+/// names the gait. A file that is not readable as weights is left to the weights loader.
+void require_selector_gaits(const std::string& weights_path,
+                            const control::GaitSelectorParams& params);
+
 /// The agent of `--gait auto` for a config (its controller starts in the cruise gait).
 std::unique_ptr<Agent> make_auto_agent(const RunConfig& config);
 
