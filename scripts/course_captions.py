@@ -4,6 +4,8 @@
 usage: course_captions.py SERIES_CSV OUT.srt
 then: ffmpeg -i VIDEO -i OUT.srt -map 0:v -map 1 -c:v copy -c:s mov_text VIDEO_WITH_CAPTIONS
 """
+import csv
+import sys
 # caption track: the gait and backbone mode of an auto run, from its series.csv
 rows = list(csv.DictReader(open(sys.argv[1])))
 G = {0: 'wave', 1: 'tetrapod', 2: 'caterpillar', 3: 'tripod'}; M = {0: 'none', 1: 'gap', 2: 'climb'}
