@@ -16,6 +16,7 @@
 ///   agent: { cpg: {...}, forward_model: {...}, integrator: {...}, reflexes: {...},
 ///            gap: {...}, climb: {...}, behaviours: {...},
 ///            ablation: {adaptation: true, reflexes: true, backbone: true} }
+///   gait_selector: { range_enter: 0.3, gap_pitch_deg: 8, ... }   # gait: auto (docs/course.md)
 /// @endcode
 #include <cstdint>
 #include <optional>
@@ -23,6 +24,7 @@
 #include <string_view>
 
 #include "neurohex/control/controller.hpp"
+#include "neurohex/control/gait_selector.hpp"
 #include "neurohex/core/fields.hpp"
 #include "neurohex/cpg/gait.hpp"
 #include "neurohex/experiment/cpg_agent.hpp"
@@ -54,6 +56,8 @@ struct RunConfig {
   double contact_threshold = 0.25;  ///< [choose] see contact_agreement.hpp
   sim::WorldParams world;           ///< world.terrain.kind is overwritten by `scenario`
   AgentConfig agent;
+  /// `gait: auto` only: the behaviour selector's thresholds (control/gait_selector.hpp).
+  control::GaitSelectorParams gait_selector;
 
   /// The gait actually used.
   cpg::Gait resolved_gait() const;
@@ -66,7 +70,7 @@ struct RunConfig {
   void validate(std::string_view where) const;
 
   NEUROHEX_FIELDS(scenario, gait, steps, seed, weights, learn_online, contact_threshold, world,
-                  agent)
+                  agent, gait_selector)
 };
 
 /// Reads a YAML config file into `config` (keys present override; unknown keys → InputError).
