@@ -27,6 +27,7 @@
 #include "neurohex/control/forward_model.hpp"
 #include "neurohex/control/novelty_gate.hpp"
 #include "neurohex/control/reflexes.hpp"
+#include "neurohex/core/fields.hpp"
 #include "neurohex/cpg/cpg.hpp"
 #include "neurohex/robot.hpp"
 
@@ -42,12 +43,7 @@ struct GaitBehaviour {
   bool searching = true;  ///< searching reflex (stance, lost ground)
   bool elevation = true;  ///< elevation reflex (swing, hit something)
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("backbone", backbone);
-    v("searching", searching);
-    v("elevation", elevation);
-  }
+  NEUROHEX_FIELDS(backbone, searching, elevation)
 };
 
 /// Behaviour per gait preset (model.md §2.2, §5). The gap mode switches searching off as the [ref]
@@ -63,13 +59,7 @@ struct GaitBehaviours {
 
   const GaitBehaviour& at(cpg::Gait gait) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("wave", wave);
-    v("tetrapod", tetrapod);
-    v("caterpillar", caterpillar);
-    v("tripod", tripod);
-  }
+  NEUROHEX_FIELDS(wave, tetrapod, caterpillar, tripod)
 };
 
 /// What is switched off (model.md §7 ablations). All on = the full system.
@@ -78,12 +68,7 @@ struct Ablation {
   bool reflexes = true;    ///< searching, elevation and the gap reach shifts of the legs
   bool backbone = true;    ///< the BJ control (gap or climbing)
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("adaptation", adaptation);
-    v("reflexes", reflexes);
-    v("backbone", backbone);
-  }
+  NEUROHEX_FIELDS(adaptation, reflexes, backbone)
 };
 
 /// The CPG of the robot: model.md §2 with the two changes model.md §2.7 measured, shared by the
@@ -107,19 +92,8 @@ struct ControllerParams {
   /// Throws InputError naming `where` and the key.
   void validate(std::string_view where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("cpg", cpg);
-    v("forward_model", forward_model);
-    v("integrator", integrator);
-    v("reflexes", reflexes);
-    v("gap", gap);
-    v("climb", climb);
-    v("behaviours", behaviours);
-    v("ablation", ablation);
-    v("faults", faults);
-    v("gate", gate);
-  }
+  NEUROHEX_FIELDS(cpg, forward_model, integrator, reflexes, gap, climb, behaviours, ablation,
+                  faults, gate)
 };
 
 /// Gaits with a trained forward-model output, in output order. The paper trains three

@@ -29,6 +29,7 @@
 #include <utility>
 
 #include "neurohex/control/controller.hpp"
+#include "neurohex/core/fields.hpp"
 #include "neurohex/cpg/gait.hpp"
 #include "neurohex/robot.hpp"
 
@@ -60,22 +61,9 @@ struct GaitSelectorParams {
 
   void validate(const std::string& where) const;
 
-  template <class V>
-  void visit_fields(V& v) {
-    v("cruise_gait", cruise_gait);
-    v("gap_gait", gap_gait);
-    v("climb_gait", climb_gait);
-    v("range_enter", range_enter);
-    v("range_exit", range_exit);
-    v("pitch_enter_deg", pitch_enter_deg);
-    v("pitch_level_deg", pitch_level_deg);
-    v("gap_enter", gap_enter);
-    v("gap_pitch_deg", gap_pitch_deg);
-    v("quiet_drive", quiet_drive);
-    v("confirm_steps", confirm_steps);
-    v("climb_hold_steps", climb_hold_steps);
-    v("gap_hold_steps", gap_hold_steps);
-  }
+  NEUROHEX_FIELDS(cruise_gait, gap_gait, climb_gait, range_enter, range_exit, pitch_enter_deg,
+                  pitch_level_deg, gap_enter, gap_pitch_deg, quiet_drive, confirm_steps,
+                  climb_hold_steps, gap_hold_steps)
 };
 
 /// What the selector reads: the controller's senses of one step.
