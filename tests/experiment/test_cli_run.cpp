@@ -22,7 +22,7 @@ using neurohex::test::CliResult;
 using neurohex::test::slurp;
 
 fs::path scratch() {
-  return neurohex::test::scratch_dir("test_cli_run");
+  return neurohex::test::clean_scratch_dir("test_cli_run");
 }
 
 /// Runs `neurohex run` with the pure CPG (these tests are about the runner, not the forward

@@ -36,6 +36,16 @@ inline std::filesystem::path scratch_dir(const std::string& suite, bool fresh = 
   return d;
 }
 
+/// scratch_dir(suite), emptied at the test's first call: what an earlier run of the same test
+/// (another build, another config) left there cannot make a run folder "of another run".
+inline std::filesystem::path clean_scratch_dir(const std::string& suite) {
+  static std::string emptied_for;  // the test whose folder this process emptied last
+  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const bool first = emptied_for != name;
+  emptied_for = name;
+  return scratch_dir(suite, first);
+}
+
 /// Runs `neurohex ARGS` (with `env` assignments in front), output captured under `dir`.
 inline CliResult run_neurohex(const std::string& args, const std::filesystem::path& dir,
                               const std::string& env = "") {
