@@ -53,7 +53,9 @@ void check_known_keys(const json& doc, std::string_view source) {
                                printable(key)));
     }
   }
-  for (const auto& [key, value] : doc["legs"].items()) {
+  for (const auto& item : doc["legs"].items()) {
+    // A named local, not a structured binding: clang 14 (the fuzz build) cannot capture one.
+    const std::string& key = item.key();
     const bool is_leg = std::any_of(kAllLegs.begin(), kAllLegs.end(),
                                     [&](Leg leg) { return leg_name(leg) == key; });
     if (!is_leg) {
