@@ -74,7 +74,7 @@ void run(const CourseArgs& a) {
     return;
   }
   c.validate("course");
-  experiment::warn_on_weights_sensor_mismatch(c.base.weights, c.base.world.sensors);
+  experiment::warn_on_weights_mismatch(c.base.weights, c.base.world.sensors, c.base.agent);
   const auto results = experiment::compare_course(c);
   if (a.json) {
     std::cout << experiment::course_comparison_json(results).dump(2) << "\n";
