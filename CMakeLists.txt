@@ -5,7 +5,7 @@ project(neurohex VERSION 0.1.0 LANGUAGES CXX)
 option(NEUROHEX_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(NEUROHEX_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(NEUROHEX_BUILD_BENCH "Build the Google Benchmark programs" ON)
-set(NEUROHEX_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data"
+set(NEUROHEX_DATA_DIR "${CMAKE_SOURCE_DIR}/data"
     CACHE PATH "Folder with the real AMOS-II recordings (the env var NEUROHEX_DATA_DIR overrides it at run time)")
 
 set(CMAKE_CXX_STANDARD 20)

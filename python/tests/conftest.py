@@ -11,14 +11,14 @@ SOURCE_DIR = pathlib.Path(
 DATA_DIR = pathlib.Path(
     os.environ.get("NEUROHEX_DATA_DIR")
     or os.environ.get("NEUROHEX_DEFAULT_DATA_DIR")
-    or SOURCE_DIR.parent / "shared" / "data")
+    or SOURCE_DIR / "data")
 FM_DATA = DATA_DIR / "amos2-tetrapod-ctr-footcontact"
 
 
 @pytest.fixture(scope="session")
 def fm_data():
     if not (FM_DATA / "InputData_4000.txt").exists():
-        # Like the C++ real-data tests: a visible skip where $NEUROHEX_DATA_DIR is absent (CI has it).
+        # Like the C++ real-data tests: a visible skip where $NEUROHEX_DATA_DIR is absent (the repository ships it in data/).
         pytest.skip(f"SKIPPED: real data missing: {FM_DATA} (set NEUROHEX_DATA_DIR)")
     return FM_DATA
 

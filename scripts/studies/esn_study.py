@@ -14,13 +14,13 @@ import numpy as np
 
 import neurohex as nh
 
-DEFAULT_DATA = os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "data",
+DEFAULT_DATA = os.path.join(os.path.dirname(__file__), "..", "..", "data",
                             "amos2-tetrapod-ctr-footcontact")
 TRAIN_FRACTION = 0.8  # the evaluation protocol of `neurohex fm eval`
 
 
 def data_dir(arg):
-    """The real recordings' folder: --data, else NEUROHEX_DATA_DIR, else ../shared/data/..."""
+    """The real recordings' folder: --data, else NEUROHEX_DATA_DIR, else the repository's data/..."""
     d = arg or os.environ.get("NEUROHEX_DATA_DIR") or DEFAULT_DATA
     d = os.path.abspath(d)
     if os.path.isdir(os.path.join(d, "amos2-tetrapod-ctr-footcontact")):
