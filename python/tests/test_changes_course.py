@@ -145,7 +145,7 @@ def test_changes_refused_as_a_whole():
         neurohex.Env(changes=["foot-gain:L1:0.5", 3])
 
 
-COURSE_STEPS = 2700  # 100 s: the selector's first change (tetrapod -> caterpillar) is at 96 s
+COURSE_STEPS = 2700  # 100 s: the selector's first change (caterpillar -> wave) is at 71 s
 GAIT_CODES = {"wave": 0, "tetrapod": 1, "caterpillar": 2, "tripod": 3}  # series.csv "gait"
 
 

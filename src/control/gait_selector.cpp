@@ -37,6 +37,14 @@ bool front_dropped(const GaitSelectorParams& p, const GaitSelectorInput& in, dou
   return front >= p.gap_enter && pitch_deg < -p.gap_pitch_deg;
 }
 
+// No leg lost ground in its last stance: the robot stands on firm ground in front of whatever
+// the rays see. Walking over a gap, the body pitches nose-down and back while the middle legs
+// cross it, and the rays, tilted further down, read the ground beyond as a riser (mixed,
+// seed 3: the climb mode entered there, turned the robot along the gap and stuck).
+bool legs_on_ground(const GaitSelectorParams& p, const GaitSelectorInput& in) {
+  return std::ranges::max(in.drive_prev) < p.gap_enter;
+}
+
 bool legs_quiet(const GaitSelectorParams& p, const GaitSelectorInput& in) {
   return std::ranges::max(in.drive_prev) < p.quiet_drive;
 }
@@ -108,8 +116,9 @@ cpg::Gait behaviour_gait(const GaitSelectorParams& p, Behaviour b) {
 GaitSelectorOutput gait_selector_step(const GaitSelectorParams& p, GaitSelectorState& s,
                                       const GaitSelectorInput& in) {
   const double pitch_deg = to_deg(in.pitch_rad);
-  // A riser ahead of a level or nose-up body (nose-down, the rays see the far side of a dip).
-  const bool riser = sees_riser(p, in) && pitch_deg > -p.pitch_level_deg;
+  // A riser ahead of a level or nose-up body (nose-down, the rays see the far side of a dip)
+  // that stands on firm ground (else the rays may look across a gap).
+  const bool riser = sees_riser(p, in) && pitch_deg > -p.pitch_level_deg && legs_on_ground(p, in);
   const bool nose_up = pitch_deg > p.pitch_enter_deg;
   // Climbing has priority: a riser ahead or a nose-up body, from cruise or from the gap mode.
   s.enter_climb_count = (riser || nose_up) ? s.enter_climb_count + 1 : 0;

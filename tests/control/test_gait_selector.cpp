@@ -3,10 +3,11 @@
 // parameter validation.
 //
 // tests/control/data/selector_frames.csv is the selector's input of every step of
-//   neurohex run --scenario course --course mixed --gait auto --weights W --seed 1
+//   neurohex run --scenario course --course mixed --gait auto --weights W --seed 2
 // (W = neurohex train --out W --seed 1): from its series.csv, the step's sensor frame
 // (range.left, range.right, pitch_deg of the row before: the series logs the frame each world
 // step returns) and the controller's A_prev of the six legs, with the gait the run chose.
+// scripts/selector-frames NEUROHEX W writes it.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -63,8 +64,8 @@ TEST(GaitSelector, RecordedFramesAloneGiveTheRecordedRunsGaits) {
     }
   }
   EXPECT_EQ(mismatches, 0) << "first at frame " << first_mismatch;
-  // The run went tetrapod → caterpillar (gap) → tetrapod → wave (obstacle) … as the frames say.
-  ASSERT_GE(changes.size(), 2u);
+  // The run went caterpillar → wave (climbing) → caterpillar → wave, as the frames say.
+  ASSERT_GE(changes.size(), 3u);
   EXPECT_NE(std::find(changes.begin(), changes.end(), "caterpillar"), changes.end());
   EXPECT_NE(std::find(changes.begin(), changes.end(), "wave"), changes.end());
 }
@@ -92,7 +93,43 @@ TEST(GaitSelector, OneNoisyStepDoesNotSwitch) {
     EXPECT_FALSE(gait_selector_step(p, s, quiet).changed);
   out = gait_selector_step(p, s, quiet);
   EXPECT_TRUE(out.changed);
-  EXPECT_EQ(out.gait, cpg::Gait::Tetrapod);
+  EXPECT_EQ(out.gait, p.cruise_gait);
+  EXPECT_EQ(out.backbone, BackboneMode::None);
+}
+
+TEST(GaitSelector, ARiserSeenWhileALegLostGroundIsNotClimbed) {
+  // Crossing a gap, the body pitches and the rays read the ground beyond as a riser while the
+  // middle legs find no ground: no climbing then. The same view from firm ground is a riser.
+  const GaitSelectorParams p;
+  GaitSelectorState s;
+  GaitSelectorInput crossing;
+  crossing.range = {0.6, 0.4};
+  crossing.drive_prev[static_cast<std::size_t>(leg_index(Leg::R2))] = 1.5 * p.gap_enter;
+  for (int j = 0; j < 3 * p.confirm_steps; ++j) gait_selector_step(p, s, crossing);
+  EXPECT_EQ(s.behaviour, Behaviour::Cruise);
+  GaitSelectorInput firm = crossing;
+  firm.drive_prev.fill(0.5 * p.gap_enter);
+  GaitSelectorOutput out;
+  for (int j = 0; j < p.confirm_steps; ++j) out = gait_selector_step(p, s, firm);
+  EXPECT_TRUE(out.changed);
+  EXPECT_EQ(out.gait, p.climb_gait);
+  EXPECT_EQ(out.cause, SelectorCause::Range);
+}
+
+TEST(GaitSelector, FlatGroundGlimpsesBelowRangeExitEndClimbing) {
+  // The rays dip with the stride's pitch and catch the ground far ahead: readings up to
+  // range_exit do not hold the climb mode.
+  const GaitSelectorParams p;
+  GaitSelectorState s;
+  GaitSelectorInput riser, glimpse;
+  riser.range = {0.8, 0.7};
+  for (int j = 0; j < p.confirm_steps; ++j) gait_selector_step(p, s, riser);
+  ASSERT_EQ(s.behaviour, Behaviour::Climb);
+  glimpse.range = {0.9 * p.range_exit, 0.0};
+  GaitSelectorOutput out;
+  for (int j = 0; j < p.climb_hold_steps; ++j) out = gait_selector_step(p, s, glimpse);
+  EXPECT_TRUE(out.changed);
+  EXPECT_EQ(s.behaviour, Behaviour::Cruise);
 }
 
 TEST(GaitSelector, BothFrontLegsDroppingNoseDownMeanAGap) {

@@ -4,16 +4,18 @@
 /// backbone mode from what the controller itself senses, every control step:
 ///
 ///  - **climb** (wave gait, climbing backbone): something is seen ahead (either range signal
-///    ≥ `range_enter` for `confirm_steps` steps in a row), or the body pitches nose-up by more
-///    than `pitch_enter_deg`. It ends when nothing has been seen (range < `range_exit`) and the
-///    body has been level (|pitch| < `pitch_level_deg`) for `climb_hold_steps` steps.
+///    ≥ `range_enter` for `confirm_steps` steps in a row, the body not nose-down by more than
+///    `pitch_level_deg` and no leg's A_prev ≥ `gap_enter`: from firm ground), or the body
+///    pitches nose-up by more than `pitch_enter_deg`. It ends when nothing has been seen (range <
+///    `range_exit`) and the body has been level (|pitch| < `pitch_level_deg`) for
+///    `climb_hold_steps` steps.
 ///  - **gap** (caterpillar gait, gap backbone): both front legs lose ground in stance (R1's and
 ///    L1's stance drives A_prev ≥ `gap_enter`) while the body pitches nose-down by more than
 ///    `gap_pitch_deg` (the front sinks into the edge; on uneven ground legs lose ground too,
 ///    but the body stays nearly level). Entered from cruise only (a step down behind an
 ///    obstacle happens in the climb mode). It ends after `gap_hold_steps` steps in which every
 ///    leg's A_prev stayed below `quiet_drive`.
-///  - **cruise** (tetrapod, no backbone control): everything else, and where a mode ends.
+///  - **cruise** (caterpillar, no backbone control): everything else, and where a mode ends.
 ///
 /// Hysteresis: a mode is entered only after its condition held `confirm_steps` steps, and left
 /// only after the quiet condition held its hold time, so one noisy step never flips the gait.
@@ -42,11 +44,15 @@ std::string_view behaviour_name(Behaviour b);
 
 /// Thresholds and hold times [choose: measured on the course presets, docs/course.md].
 struct GaitSelectorParams {
-  cpg::Gait cruise_gait = cpg::Gait::Tetrapod;  ///< flat and uneven ground
+  /// Flat and uneven ground [measured: the fastest trained gait there, 0.063 m/s against
+  /// tetrapod's 0.040 and wave's 0.04 (docs/results.md, gaits); the courses: docs/course.md].
+  cpg::Gait cruise_gait = cpg::Gait::Caterpillar;
   cpg::Gait gap_gait = cpg::Gait::Caterpillar;  ///< model.md §5.1: gaps
   cpg::Gait climb_gait = cpg::Gait::Wave;       ///< model.md §5.2: obstacles and stairs
-  double range_enter = 0.3;      ///< range signal that means "a riser ahead" (0.28 m away)
-  double range_exit = 0.05;      ///< below this nothing is seen
+  double range_enter = 0.3;  ///< range signal that means "a riser ahead" (0.28 m away)
+  /// Below this nothing is seen [measured: on flat ground the rays, dipping with the body's
+  /// stride pitch, read up to 0.06–0.09 (hills, wave, seed 2); 0.05 never let climbing end].
+  double range_exit = 0.15;
   double pitch_enter_deg = 8.0;  ///< nose-up body pitch that means climbing
   double pitch_level_deg = 4.0;  ///< |pitch| below this is level
   double gap_enter = 25.0;       ///< both front legs' A_prev (the gap backbone's trigger)
