@@ -7,6 +7,7 @@ add_library(neurohex_report
   stage_fig3.cpp
   stage_traces.cpp
   stage_tables.cpp
+  stage_course.cpp
   claims.cpp
   figures.cpp
   run_plot.cpp

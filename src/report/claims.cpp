@@ -182,6 +182,38 @@ struct Judge {
                      fmt::format("margin {:.3f} m", *m), verdict(*m >= -t.tolerance)});
   }
 
+  /// Choosing the gait buys capability or speed: auto succeeds on ≥ course_min_share of the
+  /// seeds, no fixed gait more often, faster than each that succeeds as often, and within
+  /// course_oracle_ratio of the oracle's median (docs/course.md).
+  void course() {
+    const auto find = [&](const std::string& v) -> const experiment::CourseVariantResult* {
+      for (const auto& c : r.course)
+        if (c.variant == v) return &c;
+      return nullptr;
+    };
+    const auto* a = find("auto");
+    if (!a) return;
+    std::string text;
+    bool holds = a->runs > 0 && a->successes >= t.course_min_share * a->runs - t.tolerance;
+    for (const auto& c : r.course) {
+      text += fmt::format("{}{} {}{}", text.empty() ? "" : "; ", c.variant,
+                          fraction(c.successes, c.runs),
+                          c.median_time_s ? " in " + number(*c.median_time_s, 1) + " s" : "");
+      if (c.variant == "auto" || c.variant == "oracle") continue;
+      holds = holds && c.successes <= a->successes;
+      if (c.successes == a->successes && c.median_time_s)
+        holds = holds && a->median_time_s && *a->median_time_s < *c.median_time_s;
+    }
+    const auto* o = find("oracle");
+    if (o && o->median_time_s)
+      holds = holds && a->median_time_s &&
+              *a->median_time_s <= t.course_oracle_ratio * *o->median_time_s + t.tolerance;
+    out.push_back({fmt::format("choosing its own gait (--gait auto) on the {} course beats every "
+                               "fixed gait and stays within {:g} × the oracle",
+                               s.course_preset, t.course_oracle_ratio),
+                   "– (beyond the paper)", text, verdict(holds)});
+  }
+
   void reservoir_vs_template() {
     int full_k = 0, tmpl_k = 0, n = 0;
     for (const auto s_ : kTableScenarios) {
@@ -289,6 +321,7 @@ std::vector<Claim> evaluate_claims(const Results& r, const ReproduceSettings& s,
   j.fig3(r.fig3_sim, "simulated R1");
   j.best_gaits();
   j.margins();
+  j.course();
   j.reservoir_vs_template();
   return j.out;
 }

@@ -74,6 +74,7 @@ void run_stages(const ReproduceOptions& o, const StageContext& ctx, Results& r) 
   }
   r.table = ablation_rows(r.weights, ctx);
   r.matrix = matrix_rows(r.weights, ctx);
+  if (ctx.settings.course_seeds > 0) r.course = course_results(r.weights, ctx);
   if (ctx.settings.limits) {
     r.limits = limit_rows(r.weights, ctx);
   } else {

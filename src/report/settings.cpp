@@ -26,6 +26,7 @@ void quick(ReproduceSettings& s) {
   s.limit_seeds = 1;
   s.limit_resolution = 0.01;
   s.limits_all_ablations = false;
+  s.course_seeds = 1;
 }
 
 void smoke(ReproduceSettings& s) {
@@ -41,6 +42,7 @@ void smoke(ReproduceSettings& s) {
   s.table_seeds = 1;
   s.matrix_seeds = 1;
   s.limits = false;
+  s.course_seeds = 1;
   s.run_steps_cap = 40;
 }
 

@@ -257,14 +257,47 @@ TEST(Claims, ReservoirNeedsMoreSuccessesThanTheTemplate) {
   EXPECT_EQ(verdict_of(r, "the reservoir earns"), Verdict::Yes);
 }
 
+experiment::CourseVariantResult course_variant(const std::string& name, int successes,
+                                               std::optional<double> median_s) {
+  experiment::CourseVariantResult v;
+  v.variant = name;
+  v.runs = 5;
+  v.successes = successes;
+  v.median_time_s = median_s;
+  return v;
+}
+
+TEST(Claims, CourseAutoMustMatchEveryGaitAndBeatTheEqualOnesAndStayNearTheOracle) {
+  const std::string claim = "choosing its own gait";
+  report::Results r;
+  EXPECT_FALSE(has_claim(r, claim));  // not run: no row
+  r.course = {course_variant("auto", 5, 161.4), course_variant("oracle", 5, 153.0),
+              course_variant("wave", 5, 202.4), course_variant("tetrapod", 0, std::nullopt)};
+  EXPECT_EQ(verdict_of(r, claim), Verdict::Yes);
+  r.course[2].median_time_s = 160.0;  // wave as often and faster
+  EXPECT_EQ(verdict_of(r, claim), Verdict::No);
+  r.course[2] = course_variant("wave", 4, 150.0);  // faster, but less often: auto still wins
+  EXPECT_EQ(verdict_of(r, claim), Verdict::Yes);
+  r.course[3].successes = 5;  // tetrapod as often, with no median recorded: no time to beat
+  EXPECT_EQ(verdict_of(r, claim), Verdict::Yes);
+  r.course[3].successes = 0;
+  r.course[1].median_time_s = 161.4 / 1.3;  // more than 1.25 × the oracle
+  EXPECT_EQ(verdict_of(r, claim), Verdict::No);
+  r.course[1].median_time_s = 153.0;
+  r.course[0].successes = 3;  // below 4 of 5
+  r.course[2].successes = 3;
+  EXPECT_EQ(verdict_of(r, claim), Verdict::No);
+}
+
 TEST(Claims, EveryClaimTextIsUnique) {
   report::Results r;
   r.limits = {limit(TerrainKind::Obstacle, AblationKind::Full, 0.20),
               limit(TerrainKind::Obstacle, AblationKind::PureCpg, 0.15),
               limit(TerrainKind::Gap, AblationKind::Full, 0.15),
               limit(TerrainKind::Gap, AblationKind::PureCpg, 0.15)};
+  r.course = {course_variant("auto", 5, 161.4)};
   const auto claims = report::evaluate_claims(r, kSettings);
-  EXPECT_EQ(claims.size(), 15u);
+  EXPECT_EQ(claims.size(), 16u);
   for (std::size_t i = 0; i < claims.size(); ++i)
     for (std::size_t j = i + 1; j < claims.size(); ++j) EXPECT_NE(claims[i].claim, claims[j].claim);
 }

@@ -29,6 +29,8 @@ struct ClaimThresholds {
   double paper_radius = 0.95;       ///< [ref] the paper's spectral radius
   int paper_size = 30;              ///< [ref] the paper's reservoir size
   int large_size = 100;             ///< Fig. 3b: the large reservoir compared
+  double course_min_share = 0.8;    ///< [choose] course: auto succeeds on ≥ 4 of 5 seeds
+  double course_oracle_ratio = 1.25;  ///< [choose] course: auto's median ≤ 1.25 × the oracle's
   double tolerance = 1e-9;          ///< comparisons of measured sizes with the thresholds
 };
 

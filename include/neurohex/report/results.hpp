@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "neurohex/cpg/gait.hpp"
+#include "neurohex/experiment/course.hpp"
 #include "neurohex/experiment/limits.hpp"
 #include "neurohex/experiment/weight_log.hpp"
 #include "neurohex/robot.hpp"
@@ -107,6 +108,9 @@ struct Results {
   std::vector<RunRow> table;   ///< ablation table
   std::vector<RunRow> matrix;  ///< gait × scenario, full system
   std::vector<LimitRow> limits;
+  /// `--gait auto` against the fixed gaits and the oracle on ReproduceSettings::course_preset;
+  /// empty = not run.
+  std::vector<experiment::CourseVariantResult> course;
   std::vector<std::string> notes;  ///< what was skipped (also in the report)
 };
 

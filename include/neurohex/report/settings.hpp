@@ -59,6 +59,8 @@ struct ReproduceSettings {
   double limit_resolution = 0.005;   ///< 0.5 cm
   bool limits_all_ablations = true;  ///< all four ablations (else the pure CPG only)
   bool limits = true;                ///< search the limits at all
+  int course_seeds = 5;              ///< the course claim: seeds 1…course_seeds
+  std::string course_preset = "mixed";  ///< the course of that claim (docs/course.md)
   long run_steps_cap = 0;            ///< > 0: every scenario run ends after this many steps
   FigureSettings figures = FigureSettings::paper_claims();  ///< Fig. 3 and 4's experiments
 

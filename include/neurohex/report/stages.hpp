@@ -63,6 +63,9 @@ experiment::RunConfig scenario_config(sim::TerrainKind scenario, std::optional<c
 std::vector<RunRow> ablation_rows(const std::string& weights, const StageContext& ctx);
 /// The gait × scenario matrix of the full system.
 std::vector<RunRow> matrix_rows(const std::string& weights, const StageContext& ctx);
+/// The course comparison (auto, oracle, each fixed gait) on the settings' course and seeds.
+std::vector<experiment::CourseVariantResult> course_results(const std::string& weights,
+                                                            const StageContext& ctx);
 /// The limits of gap and obstacle for the full system and the settings' ablations.
 std::vector<LimitRow> limit_rows(const std::string& weights, const StageContext& ctx);
 
