@@ -17,9 +17,9 @@ std::vector<experiment::CourseVariantResult> course_results(const std::string& w
   for (int k = 1; k <= ctx.settings.course_seeds; ++k) c.seeds.push_back(k);
   c.threads = ctx.threads;
   c.validate("reproduce");
-  progress_line(ctx.progress, fmt::format("course {}: {} variants × {} seed(s)",
-                                          ctx.settings.course_preset, c.variants.size(),
-                                          c.seeds.size()));
+  progress_line(ctx.progress,
+                fmt::format("course {}: {} variants × {} seed(s)", ctx.settings.course_preset,
+                            c.variants.size(), c.seeds.size()));
   return experiment::compare_course(c);
 }
 

@@ -53,15 +53,15 @@ struct ReproduceSettings {
   long train_transition_steps = experiment::TrainConfig{}.transition_steps;
   long fig5_steps = 600;  ///< flat run per gait (the last fig5_window plotted)
   long fig5_window = 200;
-  int table_seeds = 5;               ///< ablation table: seeds 1…table_seeds
-  int matrix_seeds = 3;              ///< gait × scenario matrix
-  int limit_seeds = 3;               ///< every seed must pass a size
-  double limit_resolution = 0.005;   ///< 0.5 cm
-  bool limits_all_ablations = true;  ///< all four ablations (else the pure CPG only)
-  bool limits = true;                ///< search the limits at all
-  int course_seeds = 5;              ///< the course claim: seeds 1…course_seeds
+  int table_seeds = 5;                  ///< ablation table: seeds 1…table_seeds
+  int matrix_seeds = 3;                 ///< gait × scenario matrix
+  int limit_seeds = 3;                  ///< every seed must pass a size
+  double limit_resolution = 0.005;      ///< 0.5 cm
+  bool limits_all_ablations = true;     ///< all four ablations (else the pure CPG only)
+  bool limits = true;                   ///< search the limits at all
+  int course_seeds = 5;                 ///< the course claim: seeds 1…course_seeds
   std::string course_preset = "mixed";  ///< the course of that claim (docs/course.md)
-  long run_steps_cap = 0;            ///< > 0: every scenario run ends after this many steps
+  long run_steps_cap = 0;               ///< > 0: every scenario run ends after this many steps
   FigureSettings figures = FigureSettings::paper_claims();  ///< Fig. 3 and 4's experiments
 
   static ReproduceSettings for_mode(ReproduceMode mode);
