@@ -1515,7 +1515,7 @@ cases:
       - {json_set: w2.json, from: w.json, pointer: /gaits, value: "[\"wave\", \"tetrapod\"]"}
     argv: [run, --scenario, course, --course, mixed, --gait, auto, --weights, w2.json, --steps, "2", --out, out]
     exit: 2
-    stderr: "lack caterpillar, which --gait auto walks in its gap mode; make weights that cover every gait with 'neurohex train --out w2.json'"
+    stderr: "lack caterpillar, which --gait auto walks in its cruise mode; make weights that cover every gait with 'neurohex train --out w2.json'"
   - id: auto-selector-bad-threshold
     about: a selector threshold out of range in the run config
     setup:
