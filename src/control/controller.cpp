@@ -174,7 +174,7 @@ void Controller::gate_learning(std::size_t i) {
       novelty_gate_step(params_.gate, state_.gates[i], {leg.stance, leg.fm.error, leg.fm.target});
   leg.gate_open = g.open;
   auto& model = models_[i];
-  if (g.opened && learning_requested_) {
+  if (g.opened && learning_requested_ && params_.gate.covariance_reset > 0.0) {  // 0: keep ρ
     auto& readout = model.network().readout();
     readout.reset_covariance(readout.shared_covariance() ? 0 : output_,
                              params_.gate.covariance_reset);

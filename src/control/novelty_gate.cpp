@@ -33,7 +33,7 @@ const StrideStats& recent(const NoveltyGateState& s, int back) {
 /// Updates the open/closed decision at the end of a stride.
 void decide(const NoveltyGateParams& p, NoveltyGateState& s, const StrideStats& st,
             NoveltyGateOutput& out) {
-  s.mismatched_run = st.rms > p.open_rms ? s.mismatched_run + 1 : 0;
+  s.mismatched_run = st.rms > p.open_rms || st.nrmse > p.open_nrmse ? s.mismatched_run + 1 : 0;
   s.fitting_run = st.nrmse < p.close_nrmse ? s.fitting_run + 1 : 0;
   out.regular = strides_regular(p, s, p.open_strides);
   if (!s.open) {
@@ -57,6 +57,7 @@ void decide(const NoveltyGateParams& p, NoveltyGateState& s, const StrideStats& 
 
 void NoveltyGateParams::validate(const std::string& where) const {
   require_in(where, "open_rms", open_rms, 0.0, 2.0, Bounds::OpenLow);
+  require_in(where, "open_nrmse", open_nrmse, 0.0, 100.0, Bounds::OpenLow);
   require_in(where, "close_nrmse", close_nrmse, 0.0, 2.0, Bounds::OpenLow);
   require_in(where, "std_floor", std_floor, 0.0, 2.0, Bounds::OpenLow);
   require_in(where, "open_strides", open_strides, 2.0, kMaxGateStrides);
@@ -64,7 +65,7 @@ void NoveltyGateParams::validate(const std::string& where) const {
   require_in(where, "regularity", regularity, 0.0, 2.0, Bounds::OpenLow);
   require_in(where, "max_open_strides", max_open_strides, 1.0, 1.0e6);
   require_in(where, "min_stride_steps", min_stride_steps, 1.0, 1000.0);
-  require_in(where, "covariance_reset", covariance_reset, 0.0, 1.0e8, Bounds::OpenLow);
+  require_in(where, "covariance_reset", covariance_reset, 0.0, 1.0e8);
 }
 
 bool strides_regular(const NoveltyGateParams& p, const NoveltyGateState& s, int n) {

@@ -28,12 +28,15 @@ struct Walk {
   long last_close = -1;
   bool was_open = false;
 
+  /// Half the swing of d (stance/swing levels ±this around their mean); the healthy signal's.
+  double swing = 0.85;
+
   bool stance() const { return step % kStride < kStance; }
   /// One step with the error `e` (plus healthy noise); returns whether the gate is open.
   bool feed(double e) {
-    // d: a stance/swing square wave (−1 / +0.7), as the healthy foot signal.
-    const auto out =
-        novelty_gate_step(params, state, {stance(), e + noise(rng), stance() ? -1.0 : 0.7});
+    // d: a stance/swing square wave (−1 / +0.7 when healthy), as the foot signal.
+    const double d = -0.15 + (stance() ? -swing : swing);
+    const auto out = novelty_gate_step(params, state, {stance(), e + noise(rng), d});
     if (out.opened) {
       ++openings;
       if (first_open < 0) first_open = step;
@@ -105,6 +108,23 @@ TEST(NoveltyGate, StepChangeInGainOpensAndClosesWhenThePredictionFits) {
   EXPECT_LT((w.last_close - w.first_open) / kStride, 10);
   EXPECT_FALSE(w.state.open);
   EXPECT_NEAR(learned, 0.7, 0.05);
+}
+
+TEST(NoveltyGate, SmallMismatchOfAWeakSignalOpensIt) {
+  // Soft ground: the foot signal's swing shrinks (std ≈ 0.3) and every stride's error has the
+  // same shape, but its RMS (≈ 0.17) stays below open_rms: mismatched only against the signal's
+  // own variation (NRMSE ≈ 0.55), and the gate must open on that.
+  Walk w;
+  w.swing = 0.3;
+  for (int t = 0; t < 10 * kStride; ++t) w.feed(0.0);
+  EXPECT_EQ(w.openings, 0);
+  for (int t = 0; t < 20 * kStride; ++t) w.feed(w.stance() ? -0.1 : -0.25);
+  EXPECT_GE(w.openings, 1);
+  ASSERT_GE(w.first_open, 0);
+  const auto& last = w.state.history[static_cast<std::size_t>((w.state.head + kMaxGateStrides - 1) %
+                                                              kMaxGateStrides)];
+  EXPECT_LT(last.rms, w.params.open_rms);  // the absolute test alone would not have opened it
+  EXPECT_GT(last.nrmse, w.params.open_nrmse);
 }
 
 TEST(NoveltyGate, UnlearnableMismatchClosesAfterMaxOpenStrides) {

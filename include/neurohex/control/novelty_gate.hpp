@@ -15,7 +15,8 @@
 /// and its signature s_k = (mean e in stance, mean e in swing).
 ///
 /// Rule:
-/// - a stride is **mismatched** when r_k > open_rms;
+/// - a stride is **mismatched** when r_k > open_rms or n_k > open_nrmse (large in absolute
+///   terms, or large for the leg's own signal);
 /// - the last `open_strides` strides are **regular** when the spread of their signatures
 ///   (RMS distance from their mean) is below `regularity` × the mean signature's length, and
 ///   the spread of their r_k is below `regularity` × their mean;
@@ -43,6 +44,13 @@ struct NoveltyGateParams {
   /// A stride with RMS error above this is mismatched [choose: ≈ 2× the worst healthy leg on
   /// flat ground (RMS ≈ 0.15–0.2 at NRMSE 0.2–0.25), below the 0.45 of the reflex threshold].
   double open_rms = 0.3;
+  /// ... or with NRMSE above this: mismatched for the leg's own signal, when its swing is small
+  /// [choose: the close_nrmse level, ≈ 1.5–2× a healthy leg's stride NRMSE on flat ground
+  /// (0.07–0.14). Soft ground (K 0.05) leaves strides of RMS 0.12–0.19 but NRMSE 0.25–0.35 on
+  /// its least-changed legs: without this test they never open (never re-adapted), with 0.25
+  /// they open late (30.6 s, seed 1), with 0.2 re-adapted in 28.1 s on seeds 1–5;
+  /// docs/adaptation.md].
+  double open_nrmse = 0.2;
   /// A stride with NRMSE below this fits [choose: the healthy flat-ground level, below the 0.25
   /// of a re-adapted leg].
   double close_nrmse = 0.2;
@@ -60,18 +68,19 @@ struct NoveltyGateParams {
   int max_open_strides = 30;
   /// A stride shorter than this (steps) is phase noise, not a stride: it is merged into the next.
   int min_stride_steps = 6;
-  /// ρ of the leg's RLS readout is reset to this × I when the gate opens, so the readout
-  /// re-learns faster than its trained ρ allows while keeping its weights [choose: a ridge of
-  /// 1/10 against the current weights. 100 re-adapts a halved foot sensor 9 s sooner, but a
-  /// gate opened while the robot is stuck on the 0.15 m obstacle then fits the stall within a
-  /// stride, and the obstacle fails on 2 of 5 seeds (30: 1 of 2 failing seeds still fails);
-  /// docs/adaptation.md].
-  double covariance_reset = 10.0;
+  /// When the gate opens, ρ of the leg's RLS readout is reset to this × I (its weights are
+  /// kept); 0 = no reset: the readout learns with its trained ρ, as always-on learning does
+  /// [choose: 0. The trained ρ is not small — with forgetting 0.99 it is at its steady state in
+  /// the directions the walk excites and wound up to the anti-wind-up cap in the others — and a
+  /// reset to 10·I slowed the re-adaptation of a halved foot sensor (38.5 s against 24.6 s, seeds
+  /// 1–5); 100 re-adapted in 29.4 s but lost the 0.15 m obstacle on 2 of 5 seeds, 0 keeps it on
+  /// 5 of 5; docs/adaptation.md].
+  double covariance_reset = 0.0;
 
   void validate(const std::string& where) const;
 
-  NEUROHEX_FIELDS(enabled, open_rms, close_nrmse, std_floor, open_strides, close_strides,
-                  regularity, max_open_strides, min_stride_steps, covariance_reset)
+  NEUROHEX_FIELDS(enabled, open_rms, open_nrmse, close_nrmse, std_floor, open_strides,
+                  close_strides, regularity, max_open_strides, min_stride_steps, covariance_reset)
 };
 
 /// What one stride left.
