@@ -1,8 +1,12 @@
 // Continual learning through the novelty gate, end to end with the built `neurohex`: models
 // trained on flat ground, then (a) gated learning must not lose the 0.15 m obstacle on the seed
 // where a stronger covariance reset did (docs/adaptation.md), (b) `neurohex adapt` re-adapts a
-// halved front-foot sensor with the gated learner while the frozen models and the template do not.
+// halved front-foot sensor with the gated learner within the 30 s while the frozen models
+// and the template do not, (c) the gate opens on soft ground, whose mismatch is small in RMS but
+// large for the feet's own signals, and re-adapts it within 30 s.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include <nlohmann/json.hpp>
 
@@ -39,11 +43,35 @@ TEST(CliAdapt, HalvedFootSensorReadaptsOnlyWithTheLearner) {
   ASSERT_EQ(r.code, 0) << r.err;
   const auto v = nlohmann::json::parse(r.out).at("variants");
   ASSERT_FALSE(v.at("gated").at("readapt_s").is_null());
-  EXPECT_LT(v.at("gated").at("readapt_s").get<double>(), 50.0);
+  EXPECT_LE(v.at("gated").at("readapt_s").get<double>(), 30.0);
   EXPECT_LT(v.at("gated").at("nrmse_last_10s").at("L1").get<double>(), 0.25);
   EXPECT_TRUE(v.at("frozen").at("readapt_s").is_null());
   EXPECT_GT(v.at("frozen").at("nrmse_last_10s").at("L1").get<double>(), 0.4);
   EXPECT_GT(v.at("template").at("nrmse_last_10s").at("L1").get<double>(), 0.4);
+  EXPECT_LE(v.at("gated").at("events_per_min_after").get<double>(),
+            v.at("unchanged").at("events_per_min_after").get<double>() + 2.0);
+}
+
+/// The worst leg's NRMSE over the last 10 s of one variant.
+double worst_last(const nlohmann::json& variant) {
+  double w = 0.0;
+  for (const auto& [leg, x] : variant.at("nrmse_last_10s").items())
+    w = std::max(w, x.get<double>());
+  return w;
+}
+
+TEST(CliAdapt, SoftGroundReadaptsThroughTheGate) {
+  const auto dir = scratch_dir("cli_adapt", true);
+  const auto w = train(dir);
+  const auto r =
+      run_neurohex("adapt --change soft-ground:0.05@40 --seeds 1 --json --weights " + w, dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto v = nlohmann::json::parse(r.out).at("variants");
+  ASSERT_FALSE(v.at("gated").at("readapt_s").is_null()) << "the gate did not re-adapt soft ground";
+  EXPECT_LE(v.at("gated").at("readapt_s").get<double>(), 30.0);
+  EXPECT_LT(worst_last(v.at("gated")), 0.25);
+  EXPECT_GT(worst_last(v.at("frozen")), 0.4);
+  EXPECT_GT(worst_last(v.at("template")), 0.4);
   EXPECT_LE(v.at("gated").at("events_per_min_after").get<double>(),
             v.at("unchanged").at("events_per_min_after").get<double>() + 2.0);
 }
