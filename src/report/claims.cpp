@@ -87,8 +87,8 @@ struct Judge {
                    "overlay closely (Fig. 5)",
                    std::isnan(fm)
                        ? "no training log"
-                       : fmt::format("worst NRMSE over 6 legs × 3 gaits {:.3f} (goal ≤ {})", fm,
-                                     t.fm_nrmse_goal),
+                       : fmt::format("worst NRMSE over {} legs × {} gaits {:.3f} (goal ≤ {})",
+                                     kLegCount, r.train.nrmse.size(), fm, t.fm_nrmse_goal),
                    std::isnan(fm) ? Verdict::NotApplicable : verdict(fm <= t.fm_nrmse_goal)});
   }
 
