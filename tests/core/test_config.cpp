@@ -89,6 +89,21 @@ TEST(Config, SaveThenLoadRoundTrips) {
   EXPECT_DOUBLE_EQ(b.inner.gain, -0.25);
 }
 
+TEST(Config, NumbersAreWrittenShortAndReadBackBitForBit) {
+  Example a;
+  a.leak = 0.3;
+  a.pair = {0.1 + 0.2, -1.0 / 3.0};
+  a.inner.gain = 6.02214076e23;
+  const std::string text = YAML::Dump(params_to_yaml(a));
+  EXPECT_NE(text.find("leak: 0.3\n"), std::string::npos) << text;  // not 0.29999999999999999
+  EXPECT_EQ(text.find("0.2999"), std::string::npos) << text;
+  Example b;
+  load_params(YAML::Load(text), "numbers", b);
+  EXPECT_EQ(b.leak, a.leak);
+  EXPECT_EQ(b.pair, a.pair);  // 0.30000000000000004 and -0.3333333333333333 exactly
+  EXPECT_EQ(b.inner.gain, a.inner.gain);
+}
+
 struct WithRetired {
   int size = 30;
   double leak = 0.9;

@@ -23,10 +23,13 @@
 /// load_params() reads the keys that are present (absent keys keep their defaults) and throws
 /// InputError naming the file and key for an unknown key, a wrong type, or an unknown enum name
 /// (listing the valid ones). Range checks belong in each Params' own validate().
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include <array>
+#include <cmath>
 #include <concepts>
+#include <ranges>
 #include <set>
 #include <span>
 #include <string>
@@ -167,6 +170,11 @@ class Reader {
   std::span<const RetiredKey> retired_;
 };
 
+/// std::vector<double> and std::array<double, N>.
+template <class T>
+concept DoubleSequence = std::ranges::range<T> && std::is_same_v < std::ranges::range_value_t<T>,
+double > ;
+
 class Writer {
  public:
   explicit Writer(YAML::Node& node) : node_(node) {}
@@ -188,9 +196,20 @@ class Writer {
       Writer w(sub);
       const_cast<T&>(field).visit_fields(w);
       return sub;
+    } else if constexpr (std::is_same_v<T, double>) {
+      return number_node(field);
+    } else if constexpr (DoubleSequence<T>) {
+      YAML::Node seq(YAML::NodeType::Sequence);
+      for (const double v : field) seq.push_back(number_node(v));
+      return seq;
     } else {
       return YAML::Node(field);
     }
+  }
+  /// The shortest text that reads back as the same double (fmt's "{}"): 0.3, not yaml-cpp's
+  /// 0.29999999999999999. Not finite: yaml-cpp's own (.inf, .nan).
+  static YAML::Node number_node(double v) {
+    return std::isfinite(v) ? YAML::Node(fmt::format("{}", v)) : YAML::Node(v);
   }
   YAML::Node& node_;
 };
