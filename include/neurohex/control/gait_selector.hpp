@@ -15,7 +15,8 @@
 ///    but the body stays nearly level). Entered from cruise only (a step down behind an
 ///    obstacle happens in the climb mode). It ends after `gap_hold_steps` steps in which every
 ///    leg's A_prev stayed below `quiet_drive`.
-///  - **cruise** (caterpillar, no backbone control): everything else, and where a mode ends.
+///  - **cruise** (caterpillar, with the backbone control the controller pairs with it: gap,
+///    acting only when the front legs lose ground): everything else, and where a mode ends.
 ///
 /// Hysteresis: a mode is entered only after its condition held `confirm_steps` steps, and left
 /// only after the quiet condition held its hold time, so one noisy step never flips the gait.

@@ -29,7 +29,6 @@
 #include <array>
 #include <cmath>
 #include <concepts>
-#include <ranges>
 #include <set>
 #include <span>
 #include <string>
@@ -170,10 +169,13 @@ class Reader {
   std::span<const RetiredKey> retired_;
 };
 
-/// std::vector<double> and std::array<double, N>.
+/// std::vector<double> and std::array<double, N>: written element by element as numbers.
 template <class T>
-concept DoubleSequence = std::ranges::range<T> && std::is_same_v < std::ranges::range_value_t<T>,
-double > ;
+struct IsDoubleSequence : std::false_type {};
+template <>
+struct IsDoubleSequence<std::vector<double>> : std::true_type {};
+template <std::size_t N>
+struct IsDoubleSequence<std::array<double, N>> : std::true_type {};
 
 class Writer {
  public:
@@ -198,7 +200,7 @@ class Writer {
       return sub;
     } else if constexpr (std::is_same_v<T, double>) {
       return number_node(field);
-    } else if constexpr (DoubleSequence<T>) {
+    } else if constexpr (IsDoubleSequence<T>::value) {
       YAML::Node seq(YAML::NodeType::Sequence);
       for (const double v : field) seq.push_back(number_node(v));
       return seq;
