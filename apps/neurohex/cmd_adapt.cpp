@@ -1,6 +1,6 @@
 /// @file cmd_adapt.cpp
-/// neurohex adapt --change SPEC... [--scenario S] [--gait G] [--steps N] [--seeds K] [--seed S]
-///                [--weights FILE] [--series DIR] [--jobs N] [--config FILE] [--json]
+/// neurohex adapt --change SPEC... [--scenario S] [--course C] [--gait G] [--steps N] [--seeds K]
+///                [--seed S] [--weights FILE] [--series DIR] [--jobs N] [--config FILE] [--json]
 /// One change run with six variants (gated, frozen, template, always, pure_cpg, unchanged);
 /// prints the prediction error before and after, the re-adaptation time, the reflex events and
 /// the walk (docs/adaptation.md).
@@ -22,9 +22,18 @@ namespace {
 /// The default length of an adapt run on flat ground: 120 s.
 constexpr long long kFlatSteps = 120 * 27;
 
+/// The gait when --gait is not given: tetrapod on flat (the yardstick walk), the
+/// behaviour selector on a course, else "" (the scenario's own gait).
+std::string default_gait(sim::TerrainKind scenario) {
+  if (scenario == sim::TerrainKind::Flat) return "tetrapod";
+  if (scenario == sim::TerrainKind::Course) return std::string(experiment::kAutoGait);
+  return "";
+}
+
 struct AdaptCli {
   std::vector<std::string> changes;
   std::string scenario = "flat";
+  std::string course;
   std::string gait;
   std::optional<long long> steps;
   int seeds = 1;
@@ -41,7 +50,8 @@ experiment::AdaptRequest build(const AdaptCli& o) {
   experiment::RunConfig& c = req.base;
   if (!o.config.empty()) experiment::load_run_config(o.config, c);
   c.scenario = sim::parse_terrain(o.scenario);
-  c.gait = o.gait.empty() && c.scenario == sim::TerrainKind::Flat ? "tetrapod" : o.gait;
+  c.gait = o.gait.empty() ? default_gait(c.scenario) : o.gait;
+  if (!o.course.empty()) c.world.terrain.course = o.course;
   if (o.steps) {
     c.steps = *o.steps;
   } else if (c.scenario == sim::TerrainKind::Flat && c.steps == 0) {
@@ -75,9 +85,13 @@ Registration reg{[](CLI::App& app) {
                   "KIND:ARGS[@T] (repeatable): foot-gain:LEG:G, payload:KG[:X], leg-short:LEG:S, "
                   "leg-lifted:LEG, slope:DEG, soft-ground:K")
       ->required();
-  sub->add_option("--scenario", o->scenario, "flat | gap | obstacle | stairs | uneven")
+  sub->add_option("--scenario", o->scenario, "flat | gap | obstacle | stairs | uneven | course")
       ->capture_default_str();
-  sub->add_option("--gait", o->gait, "default: tetrapod on flat, else the scenario's gait");
+  sub->add_option("--course", o->course,
+                  "--scenario course only: a preset (mixed, hills) or a course YAML file");
+  sub->add_option("--gait", o->gait,
+                  "default: tetrapod on flat, auto (the behaviour selector) on a course, else "
+                  "the scenario's gait");
   sub->add_option("--steps", o->steps, "control steps (default: 120 s on flat, else the limit)")
       ->check(CLI::Range(1LL, 10'000'000LL));
   sub->add_option("--seeds", o->seeds, "seeds S … S+K−1")->check(CLI::Range(1, 1000));

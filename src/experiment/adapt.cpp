@@ -14,6 +14,7 @@
 #include "neurohex/core/atomic_file.hpp"
 #include "neurohex/core/error.hpp"
 #include "neurohex/experiment/adaptive_agent.hpp"
+#include "neurohex/experiment/course_agents.hpp"
 #include "neurohex/experiment/runner.hpp"
 
 namespace neurohex::experiment {
@@ -169,14 +170,17 @@ AdaptSeedResult run_one(const AdaptRequest& req, const std::string& variant, lon
                         double onset_s) {
   const RunConfig c = adapt_variant_config(req.base, variant, seed);
   auto agent_ptr = make_agent(c);
-  auto* agent = dynamic_cast<AdaptiveAgent*>(agent_ptr.get());
+  // --gait auto: the selector wraps the adaptive agent whose controller is measured.
+  const auto* switching = dynamic_cast<const SwitchingAgent*>(agent_ptr.get());
+  const auto* agent = switching != nullptr ? &switching->inner()
+                                           : dynamic_cast<const AdaptiveAgent*>(agent_ptr.get());
   if (agent == nullptr) throw InputError("adapt: the variant '" + variant + "' has no controller");
   const long steps = static_cast<long>(c.resolved_steps());
   Recorder rec(*agent, steps);
   RunOptions opt;
   opt.record_series = false;
   opt.observer = &rec;
-  const RunResult r = run_scenario(c, *agent, opt);
+  const RunResult r = run_scenario(c, *agent_ptr, opt);
   const auto& p = req.metrics;
   const long onset = std::lround(onset_s * kControlRateHz);
   const long n = static_cast<long>(rec.records.size());
@@ -356,7 +360,9 @@ Json adapt_json(const AdaptRequest& req, const AdaptResult& res) {
   Json j;
   j["changes"] = req.base.world.changes;
   j["scenario"] = std::string(sim::terrain_name(req.base.scenario));
-  j["gait"] = std::string(cpg::gait_name(req.base.resolved_gait()));
+  j["gait"] = req.base.gait == kAutoGait ? std::string(kAutoGait)
+                                         : std::string(cpg::gait_name(req.base.resolved_gait()));
+  if (req.base.scenario == sim::TerrainKind::Course) j["course"] = req.base.world.terrain.course;
   j["steps"] = req.base.resolved_steps();
   j["seeds"] = Json::array();
   for (int s = 0; s < req.seeds; ++s) j["seeds"].push_back(req.base.seed + s);

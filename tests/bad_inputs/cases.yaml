@@ -104,6 +104,20 @@ cases:
     argv: [adapt, --weights, w.json]
     exit: 2
     stderr: "--change is required"
+  - id: adapt-course-without-course
+    about: adapt on the course scenario without saying which course
+    setup:
+      - {weights: w.json}
+    argv: [adapt, --weights, w.json, --scenario, course, --change, "foot-gain:L1:0.3"]
+    exit: 2
+    stderr: "adapt.world.terrain: the course scenario needs a course: --course FILE.yaml or a preset (mixed, hills)"
+  - id: adapt-course-on-another-scenario
+    about: adapt with --course on a scenario that is not a course
+    setup:
+      - {weights: w.json}
+    argv: [adapt, --weights, w.json, --course, mixed, --change, "foot-gain:L1:0.3"]
+    exit: 2
+    stderr: "course = 'mixed' is only used by --scenario course (scenario here: flat)"
 
   # ---- run: options -----------------------------------------------------------------------
   - id: run-unknown-option

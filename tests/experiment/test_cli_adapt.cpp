@@ -3,7 +3,8 @@
 // where a stronger covariance reset did (docs/adaptation.md), (b) `neurohex adapt` re-adapts a
 // halved front-foot sensor with the gated learner within the 30 s while the frozen models
 // and the template do not, (c) the gate opens on soft ground, whose mismatch is small in RMS but
-// large for the feet's own signals, and re-adapts it within 30 s.
+// large for the feet's own signals, and re-adapts it within 30 s, (d) on a course, `adapt` measures
+// the controller inside the behaviour selector (--gait auto), and its gated learner learns.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -74,6 +75,26 @@ TEST(CliAdapt, SoftGroundReadaptsThroughTheGate) {
   EXPECT_GT(worst_last(v.at("template")), 0.4);
   EXPECT_LE(v.at("gated").at("events_per_min_after").get<double>(),
             v.at("unchanged").at("events_per_min_after").get<double>() + 2.0);
+}
+
+TEST(CliAdapt, OnACourseTheSelectorsControllerLearns) {
+  const auto dir = scratch_dir("cli_adapt", true);
+  const auto w = train(dir);
+  // 1500 steps (55 s): the flat start, the uneven patch and the flat before the gap.
+  const auto r = run_neurohex(
+      "adapt --scenario course --course mixed --change foot-gain:L1:0.3 --seeds 1 --steps 1500 "
+      "--jobs 1 --json --weights " +
+          w,
+      dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("gait"), "auto");
+  EXPECT_EQ(j.at("course"), "mixed");
+  const auto& v = j.at("variants");
+  const double gated = v.at("gated").at("nrmse_last_10s").at("L1").get<double>();
+  const double frozen = v.at("frozen").at("nrmse_last_10s").at("L1").get<double>();
+  EXPECT_LT(gated, frozen / 2) << "the gated learner under --gait auto did not learn the weak L1";
+  EXPECT_GT(v.at("template").at("nrmse_last_10s").at("L1").get<double>(), 0.4);
 }
 
 }  // namespace
