@@ -166,6 +166,19 @@ std::vector<int> changed_legs(const RunConfig& c) {
   return legs;
 }
 
+LegTrace leg_trace(const std::vector<StepRecord>& rec, std::size_t leg) {
+  LegTrace t;
+  for (const auto& r : rec) {
+    t.target.push_back(r.target[leg]);
+    t.prediction.push_back(r.prediction[leg]);
+    t.filtered_error.push_back(r.filtered_error[leg]);
+    t.searching.push_back(r.flags[leg] & 1);
+    t.elevate.push_back((r.flags[leg] >> 1) & 1);
+    t.gate_open.push_back((r.flags[leg] >> 2) & 1);
+  }
+  return t;
+}
+
 AdaptSeedResult run_one(const AdaptRequest& req, const std::string& variant, long long seed,
                         double onset_s) {
   const RunConfig c = adapt_variant_config(req.base, variant, seed);
@@ -180,6 +193,10 @@ AdaptSeedResult run_one(const AdaptRequest& req, const std::string& variant, lon
   RunOptions opt;
   opt.record_series = false;
   opt.observer = &rec;
+  // As `neurohex run` does: a terrain run ends at its goal (walking on, the robot leaves the
+  // terrain's far end and falls: no success), and a flipped robot cannot succeed any more.
+  opt.stop_on_success = true;
+  opt.stop_on_flip = true;
   const RunResult r = run_scenario(c, *agent_ptr, opt);
   const auto& p = req.metrics;
   const long onset = std::lround(onset_s * kControlRateHz);
@@ -200,6 +217,7 @@ AdaptSeedResult run_one(const AdaptRequest& req, const std::string& variant, lon
   out.status = r.status;
   out.success = r.success.value_or(r.status == "ok" && !r.flipped);
   out.cpu_time_s = r.cpu_time_s;
+  if (req.trace_leg) out.trace = leg_trace(rec.records, static_cast<std::size_t>(*req.trace_leg));
   if (!req.series_dir.empty()) {
     write_file_atomically(
         std::filesystem::path(req.series_dir) / fmt::format("{}-seed{}.csv", variant, seed),
@@ -321,6 +339,9 @@ AdaptResult run_adapt(const AdaptRequest& req) {
         "'neurohex train --out weights.json'");
   }
   if (req.seeds < 1) throw InputError(fmt::format("adapt: --seeds {}: must be ≥ 1", req.seeds));
+  if (req.trace_leg && (*req.trace_leg < 0 || *req.trace_leg >= kLegCount))
+    throw InputError(
+        fmt::format("adapt: trace_leg {}: must be in [0, {})", *req.trace_leg, kLegCount));
   for (const auto& v : req.variants)
     adapt_variant_config(req.base, v, req.base.seed).validate("adapt");
   AdaptResult out;

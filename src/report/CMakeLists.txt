@@ -8,6 +8,7 @@ add_library(neurohex_report
   stage_traces.cpp
   stage_tables.cpp
   stage_course.cpp
+  stage_adapt.cpp
   claims.cpp
   figures.cpp
   run_plot.cpp

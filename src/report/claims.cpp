@@ -9,6 +9,7 @@
 #include <map>
 
 #include "neurohex/control/controller.hpp"
+#include "neurohex/experiment/adapt.hpp"
 #include "neurohex/report/format.hpp"
 
 namespace neurohex::report {
@@ -214,6 +215,73 @@ struct Judge {
                    "– (beyond the paper)", text, verdict(holds)});
   }
 
+  /// The gated learner re-learns a changed sensor (docs/adaptation.md): its median
+  /// re-adaptation time ≤ readapt_s, the frozen models and the template stay above stale_nrmse
+  /// on the changed legs over the last 10 s, and the gated controller's events per minute over
+  /// the last 30 s are at most the unchanged run's + events_margin_per_min.
+  void adaptation() {
+    if (!r.adapt) return;
+    const auto& run = *r.adapt;
+    const auto j = experiment::adapt_json(run.request, run.result);
+    const auto& v = j.at("variants");
+    const auto changed_worst = [&](const std::string& variant) {
+      double w = 0.0;
+      for (const int leg : run.result.changed_legs) {
+        const auto& x = v.at(variant).at("nrmse_last_10s").at(std::string(leg_name(kAllLegs[leg])));
+        w = std::max(w, x.is_null() ? kNonFiniteNrmse : x.get<double>());
+      }
+      return w;
+    };
+    const auto& readapt = v.at("gated").at("readapt_s");
+    const double gated = changed_worst("gated"), frozen = changed_worst("frozen"),
+                 tmpl = changed_worst("template");
+    const double ev = v.at("gated").at("events_per_min_after").get<double>();
+    const double ev0 = v.at("unchanged").at("events_per_min_after").get<double>();
+    const bool holds = !readapt.is_null() && readapt.get<double>() <= t.readapt_s + t.tolerance &&
+                       frozen > t.stale_nrmse && tmpl > t.stale_nrmse &&
+                       ev <= ev0 + t.events_margin_per_min + t.tolerance;
+    out.push_back(
+        {fmt::format("a changed sensor ({}, flat, tetrapod) is re-learned by the gated reservoirs "
+                     "within {:g} s, not by frozen ones or the template, without extra reflexes",
+                     s.adapt_change, t.readapt_s),
+         "– (beyond the paper)",
+         fmt::format("gated re-adapts in {} (median of {} seed(s)); changed legs over the last "
+                     "10 s: gated {}, frozen {}, template {} (stale = > {:g}); events/min in the "
+                     "last 30 s: gated {}, unchanged {}",
+                     readapt.is_null() ? "never" : number(readapt.get<double>(), 1) + " s",
+                     run.request.seeds, number(gated, 2), number(frozen, 2), number(tmpl, 2),
+                     t.stale_nrmse, number(ev, 1), number(ev0, 1)),
+         verdict(holds)});
+  }
+
+  /// Where the learning pays: with a change from the start of the course, the gated learner
+  /// succeeds on at least earn_seed_share of the seeds more than the frozen models and than
+  /// the template.
+  void reservoir_earns_place() {
+    if (!r.earn) return;
+    const auto& run = *r.earn;
+    const auto successes = [&](const std::string& variant) {
+      const auto& vs = run.request.variants;
+      const auto it = std::find(vs.begin(), vs.end(), variant);
+      int k = 0;
+      if (it == vs.end()) return k;
+      for (const auto& x : run.result.results[static_cast<std::size_t>(it - vs.begin())])
+        k += x.success ? 1 : 0;
+      return k;
+    };
+    const int n = run.request.seeds, g = successes("gated"), f = successes("frozen"),
+              tp = successes("template");
+    const bool holds = g - std::max(f, tp) >= t.earn_seed_share * n - t.tolerance;
+    out.push_back(
+        {fmt::format("with {} from the start of the {} course (--gait auto), the gated reservoirs "
+                     "succeed on ≥ {:g} % of the seeds more than frozen ones and the template",
+                     s.earn_change, s.course_preset, 100 * t.earn_seed_share),
+         "– (beyond the paper)",
+         fmt::format("gated {}, frozen {}, template {}", fraction(g, n), fraction(f, n),
+                     fraction(tp, n)),
+         verdict(holds)});
+  }
+
   void reservoir_vs_template() {
     int full_k = 0, tmpl_k = 0, n = 0;
     for (const auto s_ : kTableScenarios) {
@@ -323,6 +391,8 @@ std::vector<Claim> evaluate_claims(const Results& r, const ReproduceSettings& s,
   j.margins();
   j.course();
   j.reservoir_vs_template();
+  j.adaptation();
+  j.reservoir_earns_place();
   return j.out;
 }
 

@@ -54,6 +54,25 @@ std::string fig7_csv(const Fig7Run& run) {
   return csv;
 }
 
+/// The traced leg of seed 1 through the change's onset, gated and frozen (empty when not
+/// traced).
+std::string adapt_csv(const AdaptRun& run) {
+  std::string csv = "variant,leg,onset_s,time_s,d,prediction,error,searching,elevate,gate\n";
+  if (!run.request.trace_leg) return csv;
+  const auto leg = leg_name(kAllLegs[static_cast<std::size_t>(*run.request.trace_leg)]);
+  for (std::size_t v = 0; v < run.request.variants.size(); ++v) {
+    const auto& name = run.request.variants[v];
+    if ((name != "gated" && name != "frozen") || run.result.results[v].empty()) continue;
+    const auto& t = run.result.results[v][0].trace;
+    for (std::size_t i = 0; i < t.target.size(); ++i)
+      csv += fmt::format("{},{},{:g},{:.4f},{:.4g},{:.4g},{:.4g},{},{},{}\n", name, leg,
+                         run.result.onset_s, static_cast<double>(i + 1) * kControlStepS,
+                         t.target[i], t.prediction[i], t.filtered_error[i], t.searching[i],
+                         t.elevate[i], t.gate_open[i]);
+  }
+  return csv;
+}
+
 std::string limit_rows_csv(const std::vector<LimitRow>& rows) {
   std::string csv = "scenario,ablation,limit_m,reference_length_m,ratio,non_monotonic,probes\n";
   for (const auto& r : rows) {
@@ -115,6 +134,14 @@ std::vector<Figure> figures_of(const Results& r) {
                      "success or the time limit.",
                      name)});
   }
+  if (r.adapt && r.adapt->request.trace_leg)
+    f.push_back(
+        {"adapt_onset", "adapt", adapt_csv(*r.adapt),
+         fmt::format("Adaptation: {} as `neurohex adapt` runs it (flat ground, tetrapod, seed "
+                     "{}): the changed leg's foot signal, prediction and filtered error, its "
+                     "novelty gate and its reflex onsets, gated learner (top) against frozen "
+                     "reservoirs (bottom); the grey line is the onset.",
+                     r.adapt->request.base.world.changes.front(), r.adapt->request.base.seed)});
   if (!r.limits.empty())
     f.push_back({"limits", "limits", limit_rows_csv(r.limits),
                  "Limits: the widest gap and highest obstacle passed on every seed, full system "

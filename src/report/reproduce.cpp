@@ -75,6 +75,8 @@ void run_stages(const ReproduceOptions& o, const StageContext& ctx, Results& r) 
   r.table = ablation_rows(r.weights, ctx);
   r.matrix = matrix_rows(r.weights, ctx);
   if (ctx.settings.course_seeds > 0) r.course = course_results(r.weights, ctx);
+  if (ctx.settings.adapt_seeds > 0) r.adapt = adapt_comparison(r.weights, ctx);
+  if (ctx.settings.earn_seeds > 0) r.earn = earn_comparison(r.weights, ctx);
   if (ctx.settings.limits) {
     r.limits = limit_rows(r.weights, ctx);
   } else {

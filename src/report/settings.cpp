@@ -27,6 +27,8 @@ void quick(ReproduceSettings& s) {
   s.limit_resolution = 0.01;
   s.limits_all_ablations = false;
   s.course_seeds = 1;
+  s.adapt_seeds = 1;
+  s.earn_seeds = 1;
 }
 
 void smoke(ReproduceSettings& s) {
@@ -43,6 +45,10 @@ void smoke(ReproduceSettings& s) {
   s.matrix_seeds = 1;
   s.limits = false;
   s.course_seeds = 1;
+  s.adapt_seeds = 1;
+  s.adapt_change = "foot-gain:L1:0.5@1";  // within the smoke run's 40 steps
+  s.adapt_steps = 40;
+  s.earn_seeds = 1;
   s.run_steps_cap = 40;
 }
 

@@ -289,6 +289,82 @@ TEST(Claims, CourseAutoMustMatchEveryGaitAndBeatTheEqualOnesAndStayNearTheOracle
   EXPECT_EQ(verdict_of(r, claim), Verdict::No);
 }
 
+/// A synthetic `neurohex adapt` comparison: every variant and seed with default results.
+report::AdaptRun adapt_run(const std::vector<std::string>& variants, int seeds) {
+  report::AdaptRun a;
+  a.request.variants = variants;
+  a.request.seeds = seeds;
+  a.request.base.world.changes = {"foot-gain:L1:0.5@40"};
+  a.result.results.assign(
+      variants.size(), std::vector<experiment::AdaptSeedResult>(static_cast<std::size_t>(seeds)));
+  a.result.changed_legs = {leg_index(Leg::L1)};
+  return a;
+}
+
+constexpr std::size_t kL1 = 3;  // leg_index(Leg::L1)
+
+TEST(Claims, AdaptationNeedsReadaptationStaleYardsticksAndNoExtraEvents) {
+  report::Results r;
+  EXPECT_FALSE(has_claim(r, "a changed sensor"));
+  ASSERT_EQ(leg_index(Leg::L1), static_cast<int>(kL1));
+  auto a = adapt_run({"gated", "frozen", "template", "unchanged"}, 1);
+  auto& gated = a.result.results[0][0];
+  auto& frozen = a.result.results[1][0];
+  auto& tmpl = a.result.results[2][0];
+  auto& unchanged = a.result.results[3][0];
+  gated.readapt_s = 24.6;
+  gated.nrmse_last_10s[kL1] = 0.15;
+  frozen.nrmse_last_10s[kL1] = 1.16;
+  tmpl.nrmse_last_10s[kL1] = 1.57;
+  unchanged.events_per_min_after = 0.5;
+  gated.events_per_min_after = 2.5;  // the unchanged run's + 2: still allowed
+  const auto judge = [&] {
+    r.adapt = a;
+    return verdict_of(r, "a changed sensor");
+  };
+  EXPECT_EQ(judge(), Verdict::Yes);
+  a.result.results[0][0].events_per_min_after = 2.6;
+  EXPECT_EQ(judge(), Verdict::No);
+  a.result.results[0][0].events_per_min_after = 2.5;
+  a.result.results[0][0].readapt_s = 30.0;  // at the bar
+  EXPECT_EQ(judge(), Verdict::Yes);
+  a.result.results[0][0].readapt_s = 30.5;
+  EXPECT_EQ(judge(), Verdict::No);
+  a.result.results[0][0].readapt_s = std::nullopt;  // never
+  EXPECT_EQ(judge(), Verdict::No);
+  a.result.results[0][0].readapt_s = 24.6;
+  a.result.results[1][0].nrmse_last_10s[kL1] = 0.4;  // frozen not stale enough: nothing to learn
+  EXPECT_EQ(judge(), Verdict::No);
+  a.result.results[1][0].nrmse_last_10s[kL1] = 1.16;
+  a.result.results[2][0].nrmse_last_10s[kL1] = 0.3;  // the template copes
+  EXPECT_EQ(judge(), Verdict::No);
+}
+
+TEST(Claims, ReservoirEarnsItsPlaceWithTwoOfFiveSeedsAheadOfBoth) {
+  report::Results r;
+  EXPECT_FALSE(has_claim(r, "with foot-gain"));
+  auto a = adapt_run({"gated", "frozen", "template"}, 5);
+  const auto succeed = [&](std::size_t v, int k) {
+    for (int s = 0; s < 5; ++s) a.result.results[v][static_cast<std::size_t>(s)].success = s < k;
+  };
+  const auto judge = [&] {
+    r.earn = a;
+    return verdict_of(r, "with foot-gain");
+  };
+  succeed(0, 5);
+  succeed(1, 3);
+  succeed(2, 2);
+  EXPECT_EQ(judge(), Verdict::Yes);  // 2 ahead of the better yardstick
+  succeed(1, 4);
+  EXPECT_EQ(judge(), Verdict::No);  // 1 ahead of frozen
+  succeed(1, 2);
+  succeed(2, 4);
+  EXPECT_EQ(judge(), Verdict::No);  // 1 ahead of the template
+  succeed(0, 4);
+  succeed(2, 2);
+  EXPECT_EQ(judge(), Verdict::Yes);  // 4 against 2 and 2
+}
+
 TEST(Claims, EveryClaimTextIsUnique) {
   report::Results r;
   r.limits = {limit(TerrainKind::Obstacle, AblationKind::Full, 0.20),
@@ -296,8 +372,10 @@ TEST(Claims, EveryClaimTextIsUnique) {
               limit(TerrainKind::Gap, AblationKind::Full, 0.15),
               limit(TerrainKind::Gap, AblationKind::PureCpg, 0.15)};
   r.course = {course_variant("auto", 5, 161.4)};
+  r.adapt = adapt_run({"gated", "frozen", "template", "unchanged"}, 1);
+  r.earn = adapt_run({"gated", "frozen", "template"}, 1);
   const auto claims = report::evaluate_claims(r, kSettings);
-  EXPECT_EQ(claims.size(), 16u);
+  EXPECT_EQ(claims.size(), 18u);
   for (std::size_t i = 0; i < claims.size(); ++i)
     for (std::size_t j = i + 1; j < claims.size(); ++j) EXPECT_NE(claims[i].claim, claims[j].claim);
 }

@@ -58,6 +58,10 @@ TEST(CliReproduce, SmokeReportHasFiguresWithCsvsAndTheClaimsTable) {
        it != std::sregex_iterator(); ++it)
     pngs.insert((*it)[1].str());
   EXPECT_GE(pngs.size(), 6u) << report;
+  EXPECT_EQ(pngs.count("adapt_onset.png"), 1u) << "the adaptation figure is missing";
+  EXPECT_NE(report.find("| a changed sensor (foot-gain:L1:0.5@1"), std::string::npos);
+  EXPECT_NE(report.find("| with foot-gain:L1:0.3 from the start of the mixed course"),
+            std::string::npos);
   for (const auto& p : pngs) {
     EXPECT_TRUE(fs::exists(out / p)) << p;
     EXPECT_GT(fs::file_size(out / p), 1000u) << p;

@@ -35,6 +35,13 @@ struct AdaptMetricParams {
   long warmup_steps = 300;      ///< left out of "before" (the filters charge)
 };
 
+/// One leg's signals at every control step of a run (AdaptRequest::trace_leg): the foot signal
+/// d, the prediction, the filtered error, and whether it searched, elevated, had its gate open.
+struct LegTrace {
+  std::vector<float> target, prediction, filtered_error;
+  std::vector<std::uint8_t> searching, elevate, gate_open;
+};
+
 /// One variant on one seed.
 struct AdaptSeedResult {
   std::array<std::optional<double>, kLegCount> nrmse_before{};
@@ -48,14 +55,16 @@ struct AdaptSeedResult {
   bool success = false;
   std::string status;
   double cpu_time_s = 0.0;
+  LegTrace trace;  ///< empty unless AdaptRequest::trace_leg
 };
 
 struct AdaptRequest {
   RunConfig base;  ///< scenario, gait, steps, weights, world.changes, agent
   int seeds = 1;   ///< seeds base.seed … base.seed + seeds − 1
   std::vector<std::string> variants = {kAdaptVariants.begin(), kAdaptVariants.end()};
-  int jobs = 0;            ///< parallel runs; 0 = the machine's cores
-  std::string series_dir;  ///< if set: DIR/<variant>-seed<S>.csv of every run
+  int jobs = 0;                  ///< parallel runs; 0 = the machine's cores
+  std::string series_dir;        ///< if set: DIR/<variant>-seed<S>.csv of every run
+  std::optional<int> trace_leg;  ///< if set: keep this leg's LegTrace of every run (leg index)
   AdaptMetricParams metrics;
 };
 

@@ -17,21 +17,25 @@ namespace neurohex::report {
 
 /// The thresholds of the claims and the sizes they compare.
 struct ClaimThresholds {
-  double fm_nrmse_goal = 0.25;        ///< [choose] forward models: worst NRMSE on flat ground
-  double paper_gap_m = 0.15;          ///< [ref] the paper's widest gap (44 % of body length)
-  double paper_obstacle_m = 0.15;     ///< [ref] the paper's highest obstacle (86 % of leg length)
-  double obstacle_margin_m = 0.05;    ///< [choose] full − pure CPG on the obstacle
-  double converged_share = 0.1;       ///< [choose] Fig. 4: last 10 % moves < 10 % of the change
-  double tail_fraction = 0.1;         ///< [choose] Fig. 4: the "last 10 %" of the logged samples
-  double flat_spread = 0.05;          ///< [choose] Fig. 3a: "flat" = medians within 0.05 NRMSE
-  double size_tolerance = 0.02;       ///< [choose] Fig. 3b: N = 30 within 0.02 of N = 100
-  double small_radius = 0.1;          ///< Fig. 3a: the small spectral radius compared
-  double paper_radius = 0.95;         ///< [ref] the paper's spectral radius
-  int paper_size = 30;                ///< [ref] the paper's reservoir size
-  int large_size = 100;               ///< Fig. 3b: the large reservoir compared
-  double course_min_share = 0.8;      ///< [choose] course: auto succeeds on ≥ 4 of 5 seeds
-  double course_oracle_ratio = 1.25;  ///< [choose] course: auto's median ≤ 1.25 × the oracle's
-  double tolerance = 1e-9;            ///< comparisons of measured sizes with the thresholds
+  double fm_nrmse_goal = 0.25;         ///< [choose] forward models: worst NRMSE on flat ground
+  double paper_gap_m = 0.15;           ///< [ref] the paper's widest gap (44 % of body length)
+  double paper_obstacle_m = 0.15;      ///< [ref] the paper's highest obstacle (86 % of leg length)
+  double obstacle_margin_m = 0.05;     ///< [choose] full − pure CPG on the obstacle
+  double converged_share = 0.1;        ///< [choose] Fig. 4: last 10 % moves < 10 % of the change
+  double tail_fraction = 0.1;          ///< [choose] Fig. 4: the "last 10 %" of the logged samples
+  double flat_spread = 0.05;           ///< [choose] Fig. 3a: "flat" = medians within 0.05 NRMSE
+  double size_tolerance = 0.02;        ///< [choose] Fig. 3b: N = 30 within 0.02 of N = 100
+  double small_radius = 0.1;           ///< Fig. 3a: the small spectral radius compared
+  double paper_radius = 0.95;          ///< [ref] the paper's spectral radius
+  int paper_size = 30;                 ///< [ref] the paper's reservoir size
+  int large_size = 100;                ///< Fig. 3b: the large reservoir compared
+  double course_min_share = 0.8;       ///< [choose] course: auto succeeds on ≥ 4 of 5 seeds
+  double course_oracle_ratio = 1.25;   ///< [choose] course: auto's median ≤ 1.25 × the oracle's
+  double readapt_s = 30.0;             ///< [ref] adaptation: re-adapted within 30 s of the onset
+  double stale_nrmse = 0.4;            ///< [ref] adaptation: frozen and template stay above this
+  double events_margin_per_min = 2.0;  ///< [ref] adaptation: events ≤ the unchanged run's + 2
+  double earn_seed_share = 0.4;        ///< [ref] earns its place: ≥ 2 of 5 more seeds than both
+  double tolerance = 1e-9;             ///< comparisons of measured sizes with the thresholds
 };
 
 enum class Verdict { Yes, No, NotApplicable };

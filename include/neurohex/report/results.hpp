@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "neurohex/cpg/gait.hpp"
+#include "neurohex/experiment/adapt.hpp"
 #include "neurohex/experiment/course.hpp"
 #include "neurohex/experiment/limits.hpp"
 #include "neurohex/experiment/weight_log.hpp"
@@ -95,6 +96,12 @@ struct LimitRow {
   double reference_length_m = 0.0;
 };
 
+/// One `neurohex adapt` comparison of the report (stage_adapt.cpp).
+struct AdaptRun {
+  experiment::AdaptRequest request;
+  experiment::AdaptResult result;
+};
+
 struct Results {
   std::string weights;  ///< the forward models used
   TrainSummary train;   ///< the training of those models (the robot's RLS defaults)
@@ -111,6 +118,11 @@ struct Results {
   /// `--gait auto` against the fixed gaits and the oracle on ReproduceSettings::course_preset;
   /// empty = not run.
   std::vector<experiment::CourseVariantResult> course;
+  /// The halved front-foot sensor on flat ground, all six variants, with the changed leg's
+  /// trace (the adaptation figure); nullopt = not run.
+  std::optional<AdaptRun> adapt;
+  /// The weak front-foot sensor on the course: gated, frozen, template; nullopt = not run.
+  std::optional<AdaptRun> earn;
   std::vector<std::string> notes;  ///< what was skipped (also in the report)
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 /// @file settings.hpp
 /// How much `neurohex reproduce` runs: the sizes of each experiment for one mode.
+#include <string>
 #include <vector>
 
 #include "neurohex/experiment/training.hpp"
@@ -61,7 +62,16 @@ struct ReproduceSettings {
   bool limits = true;                   ///< search the limits at all
   int course_seeds = 5;                 ///< the course claim: seeds 1…course_seeds
   std::string course_preset = "mixed";  ///< the course of that claim (docs/course.md)
-  long run_steps_cap = 0;               ///< > 0: every scenario run ends after this many steps
+  /// The adaptation claim (docs/adaptation.md): a halved front-foot sensor from 40 s of a 120 s
+  /// flat tetrapod walk, as `neurohex adapt` runs it, on seeds 1…adapt_seeds (0 = not run).
+  int adapt_seeds = 5;
+  std::string adapt_change = "foot-gain:L1:0.5@40";  ///< [ref] the issue's headline change
+  long adapt_steps = 120 * 27;                       ///< [ref] 120 s at 27 Hz
+  /// The reservoir-earns-its-place claim: a weak front-foot sensor from the start of the
+  /// course_preset course, --gait auto, gated against frozen and template (0 = not run).
+  int earn_seeds = 5;
+  std::string earn_change = "foot-gain:L1:0.3";  ///< [measured] docs/results.md, the search
+  long run_steps_cap = 0;  ///< > 0: every scenario run ends after this many steps
   FigureSettings figures = FigureSettings::paper_claims();  ///< Fig. 3 and 4's experiments
 
   static ReproduceSettings for_mode(ReproduceMode mode);

@@ -66,6 +66,12 @@ std::vector<RunRow> matrix_rows(const std::string& weights, const StageContext& 
 /// The course comparison (auto, oracle, each fixed gait) on the settings' course and seeds.
 std::vector<experiment::CourseVariantResult> course_results(const std::string& weights,
                                                             const StageContext& ctx);
+/// The adaptation claim's comparison: settings.adapt_change on flat ground (tetrapod,
+/// settings.adapt_steps), every `neurohex adapt` variant, the changed leg traced.
+AdaptRun adapt_comparison(const std::string& weights, const StageContext& ctx);
+/// The reservoir-earns-its-place comparison: settings.earn_change on the course_preset course,
+/// --gait auto, gated against frozen and template.
+AdaptRun earn_comparison(const std::string& weights, const StageContext& ctx);
 /// The limits of gap and obstacle for the full system and the settings' ablations.
 std::vector<LimitRow> limit_rows(const std::string& weights, const StageContext& ctx);
 
