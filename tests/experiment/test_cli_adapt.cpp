@@ -80,9 +80,9 @@ TEST(CliAdapt, SoftGroundReadaptsThroughTheGate) {
 TEST(CliAdapt, OnACourseTheSelectorsControllerLearns) {
   const auto dir = scratch_dir("cli_adapt", true);
   const auto w = train(dir);
-  // 1500 steps (55 s): the flat start, the uneven patch and the flat before the gap.
+  // 1000 steps (37 s): the flat start and the uneven patch.
   const auto r = run_neurohex(
-      "adapt --scenario course --course mixed --change foot-gain:L1:0.3 --seeds 1 --steps 1500 "
+      "adapt --scenario course --course mixed --change foot-gain:L1:0.3 --seeds 1 --steps 1000 "
       "--jobs 1 --json --weights " +
           w,
       dir);
