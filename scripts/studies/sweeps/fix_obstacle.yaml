@@ -1,5 +1,5 @@
 scenario: obstacle
-args: [--weights, out/weights.json]
+args: [--weights, ../../../out/weights.json]
 parameters:
   world.terrain.obstacle_height_m: [0.175]
   agent.integrator.elevation_after_unload: [true]
