@@ -1,0 +1,8 @@
+# Per-seed success of the full system at the obstacle near its limit (docs/results.md,
+# "Why the obstacle limit moved"). Weights: neurohex train --out out/weights.json --seed 1
+# (paths are relative to this file).
+scenario: obstacle
+args: [--weights, ../../../out/weights.json]
+parameters:
+  world.terrain.obstacle_height_m: [0.15, 0.16, 0.17, 0.175, 0.18]
+seeds: {from: 1, count: 20}
