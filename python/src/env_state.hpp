@@ -19,8 +19,9 @@
 
 namespace neurohex::python {
 
-/// Version of the Env state byte format (bump on any change).
-inline constexpr std::uint32_t kEnvStateVersion = 3;
+/// Version of the Env state byte format (bump on any change). 4: the controller inside in the
+/// format of its public checkpoint (state_codec.cpp, version 2).
+inline constexpr std::uint32_t kEnvStateVersion = 4;
 
 struct EnvState {
   explicit EnvState(experiment::EpisodeState e) : episode(std::move(e)) {}

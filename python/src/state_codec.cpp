@@ -5,97 +5,22 @@
 #include <array>
 #include <utility>
 
-#include "member_access.hpp"
 #include "neurohex/core/error.hpp"
 #include "neurohex/experiment/episode.hpp"
 #include "neurohex/experiment/metrics.hpp"
 
-// Private members read and written here (member_access.hpp). Aliases: a macro argument
-// cannot hold a comma.
-namespace neurohex::python::access {
-using Models = std::array<control::LegForwardModel, kLegCount>;
-using StartStates = std::array<Eigen::VectorXd, kLegCount>;
-using Covariances = std::vector<Eigen::MatrixXd>;
-using Bounds = std::vector<double>;
-using LegStats = std::array<experiment::PredictionStats, kLegCount>;
-using LegCounts = std::array<long, kLegCount>;
-using LegFlags = std::array<bool, kLegCount>;
-using ContactRows = std::vector<std::array<bool, kLegCount>>;
-}  // namespace neurohex::python::access
-
-#define NH_MEMBER(Name, Class, Type, Member) \
-  NEUROHEX_PY_PRIVATE_MEMBER(Name, neurohex::Class, Type, Member)
-using neurohex::python::access::Bounds;
-using neurohex::python::access::ContactRows;
-using neurohex::python::access::Covariances;
-using neurohex::python::access::LegCounts;
-using neurohex::python::access::LegFlags;
-using neurohex::python::access::LegStats;
-using neurohex::python::access::Models;
-using neurohex::python::access::StartStates;
-
-NH_MEMBER(ResParams, reservoir::Reservoir, neurohex::reservoir::ReservoirParams, params_);
-NH_MEMBER(ResNewWeight, reservoir::Reservoir, double, new_weight_);
-NH_MEMBER(ResWin, reservoir::Reservoir, Eigen::MatrixXd, w_in_);
-NH_MEMBER(ResW, reservoir::Reservoir, Eigen::MatrixXd, w_);
-NH_MEMBER(ResX, reservoir::Reservoir, Eigen::VectorXd, x_);
-NH_MEMBER(ResZ, reservoir::Reservoir, Eigen::VectorXd, z_);
-NH_MEMBER(ResY, reservoir::Reservoir, Eigen::VectorXd, y_);
-NH_MEMBER(RlsParamsM, reservoir::RlsReadout, neurohex::reservoir::RlsParams, params_);
-NH_MEMBER(RlsMaxEig, reservoir::RlsReadout, double, max_eigenvalue_);
-NH_MEMBER(RlsWout, reservoir::RlsReadout, Eigen::MatrixXd, w_out_);
-NH_MEMBER(RlsRho, reservoir::RlsReadout, Covariances, rho_);
-NH_MEMBER(RlsRhoX, reservoir::RlsReadout, Eigen::VectorXd, rho_x_);
-NH_MEMBER(RlsGain, reservoir::RlsReadout, Eigen::VectorXd, gain_);
-NH_MEMBER(RlsNextCoord, reservoir::RlsReadout, Eigen::Index, next_coordinate_);
-NH_MEMBER(RlsBounds, reservoir::RlsReadout, Bounds, bounds_);
-NH_MEMBER(EsnFiltered, reservoir::Esn, long long, filtered_samples_);
-NH_MEMBER(EsnHistory, reservoir::Esn, Eigen::MatrixXd, history_);
-NH_MEMBER(EsnFilteredVec, reservoir::Esn, Eigen::VectorXd, filtered_);
-NH_MEMBER(EsnTargets, reservoir::Esn, Eigen::VectorXd, targets_);
-NH_MEMBER(FmParams, control::LegForwardModel, neurohex::control::ForwardModelParams, params_);
-NH_MEMBER(FmState, control::LegForwardModel, neurohex::control::ForwardModelState, state_);
-NH_MEMBER(CtlParams, control::Controller, neurohex::control::ControllerParams, params_);
-NH_MEMBER(CtlGait, control::Controller, neurohex::cpg::Gait, gait_);
-NH_MEMBER(CtlOutput, control::Controller, int, output_);
-NH_MEMBER(CtlModels, control::Controller, Models, models_);
-NH_MEMBER(CtlStarts, control::Controller, StartStates, start_reservoir_states_);
-NH_MEMBER(CtlState, control::Controller, neurohex::control::ControllerState, state_);
-NH_MEMBER(CtlLearning, control::Controller, bool, learning_requested_);
-NH_MEMBER(CpgAgentParamsM, experiment::CpgAgent, neurohex::experiment::CpgAgentParams, params_);
-NH_MEMBER(CpgAgentCpg, experiment::CpgAgent, neurohex::cpg::Cpg, cpg_);
-NH_MEMBER(CpgAgentInput, experiment::CpgAgent, neurohex::cpg::CpgInput, input_);
-NH_MEMBER(CpgAgentReport, experiment::CpgAgent, neurohex::experiment::AgentReport, report_);
-NH_MEMBER(AaSkip, experiment::AdaptiveAgent, long, skip_steps_);
-NH_MEMBER(AaSteps, experiment::AdaptiveAgent, long, steps_);
-NH_MEMBER(AaReport, experiment::AdaptiveAgent, neurohex::experiment::AgentReport, report_);
-NH_MEMBER(AaStats, experiment::AdaptiveAgent, LegStats, stats_);
-NH_MEMBER(AaSearching, experiment::AdaptiveAgent, LegCounts, searching_events_);
-NH_MEMBER(AaElevation, experiment::AdaptiveAgent, LegCounts, elevation_events_);
-NH_MEMBER(AaWasSearching, experiment::AdaptiveAgent, LegFlags, was_searching_);
-NH_MEMBER(AaWasElevating, experiment::AdaptiveAgent, LegFlags, was_elevating_);
-NH_MEMBER(AaBjMax, experiment::AdaptiveAgent, double, bj_max_deg_);
-NH_MEMBER(AaBjMin, experiment::AdaptiveAgent, double, bj_min_deg_);
-NH_MEMBER(CamThreshold, experiment::ContactAgreementMeter, double, threshold_);
-NH_MEMBER(CamStance, experiment::ContactAgreementMeter, ContactRows, stance_);
-NH_MEMBER(CamContact, experiment::ContactAgreementMeter, ContactRows, contact_);
-#undef NH_MEMBER
+// Every object is read and written through its public checkpoint API (checkpoint(), restore(),
+// from_checkpoint(); e.g. reservoir/esn.hpp, control/controller.hpp), which checks shapes and
+// indices on the way back in.
 
 namespace neurohex::python {
 namespace {
 
-// member(Tag) is found by argument-dependent lookup (a hidden friend of the tag).
-
-/// `obj`'s member behind tag T (const or not, as obj).
-template <class T, class Obj>
-auto& field(Obj& obj) {
-  return obj.*member(T{});
-}
-
 constexpr char kEsnMagic[9] = "NHESNSTA";
 constexpr char kControllerMagic[9] = "NHCTLSTA";
-/// Version of the reservoir and controller byte formats (bump on any change).
-constexpr std::uint32_t kCodecVersion = 1;
+/// Version of the reservoir and controller byte formats (bump on any change). 2: the public
+/// checkpoints (no work vectors, no derived values; version 1 bytes are refused by the header).
+constexpr std::uint32_t kCodecVersion = 2;
 
 /// Sizes of every struct stored as its memory image: another build with another layout gets
 /// another signature (FNV-1a over the sizes).
@@ -124,12 +49,106 @@ std::uint64_t layout_signature() {
   return h;
 }
 
-/// Number of cpg::Gait values (Wave … Tripod).
-constexpr long kGaitCount = static_cast<long>(cpg::Gait::Tripod) + 1;
+/// `make()`, with its InputError (a checkpoint that does not fit) reported through `r`, so
+/// the message starts with what was being read.
+template <class Make>
+auto checked(Reader& r, Make&& make) {
+  try {
+    return make();
+  } catch (const InputError& e) {
+    r.fail(e.what());
+  }
+}
 
-/// Gaits and output indices are checked on reading: a controller must never index outside.
-void check_index(Reader& r, long value, long count, const char* what) {
-  if (value < 0 || value >= count) r.fail(fmt::format("{} {} is out of range", what, value));
+void put_reservoir(Bytes& b, const reservoir::ReservoirCheckpoint& c) {
+  b.put(c.params);
+  b.put_matrix(c.input_weights);
+  b.put_matrix(c.weights);
+  for (const auto* v : {&c.state, &c.net_input, &c.activation, &c.gain, &c.bias}) {
+    b.put_vector(*v);
+  }
+}
+
+reservoir::ReservoirCheckpoint get_reservoir(Reader& r) {
+  reservoir::ReservoirCheckpoint c;
+  c.params = r.get<reservoir::ReservoirParams>();
+  c.input_weights = r.get_matrix();
+  c.weights = r.get_matrix();
+  for (auto* v : {&c.state, &c.net_input, &c.activation, &c.gain, &c.bias}) *v = r.get_vector();
+  return c;
+}
+
+void put_readout(Bytes& b, const reservoir::RlsCheckpoint& c) {
+  b.put(c.params);
+  b.put_matrix(c.weights);
+  b.put(static_cast<std::uint64_t>(c.covariances.size()));
+  for (const auto& m : c.covariances) b.put_matrix(m);
+  b.put(c.next_coordinate);
+  b.put_items(c.eigenvalue_bounds);
+}
+
+reservoir::RlsCheckpoint get_readout(Reader& r) {
+  reservoir::RlsCheckpoint c;
+  c.params = r.get<reservoir::RlsParams>();
+  c.weights = r.get_matrix();
+  // Each covariance takes at least its two sizes: a count beyond the bytes left is refused.
+  const auto count = r.get_count(2 * sizeof(std::int64_t));
+  for (std::size_t i = 0; i < count; ++i) c.covariances.push_back(r.get_matrix());
+  c.next_coordinate = r.get<Eigen::Index>();
+  c.eigenvalue_bounds = r.get_items<double>();
+  return c;
+}
+
+void put_esn_checkpoint(Bytes& b, const reservoir::EsnCheckpoint& c) {
+  b.put(c.params);
+  b.put(c.seed);
+  b.put(c.learning);
+  b.put(c.learning_steps);
+  b.put(c.filtered_samples);
+  b.put_matrix(c.filter_history);
+  put_reservoir(b, c.reservoir);
+  put_readout(b, c.readout);
+}
+
+reservoir::EsnCheckpoint get_esn_checkpoint(Reader& r) {
+  reservoir::EsnCheckpoint c;
+  c.params = r.get<reservoir::EsnParams>();
+  c.seed = r.get<std::uint64_t>();
+  c.learning = r.get<bool>();
+  c.learning_steps = r.get<long long>();
+  c.filtered_samples = r.get<long long>();
+  c.filter_history = r.get_matrix();
+  c.reservoir = get_reservoir(r);
+  c.readout = get_readout(r);
+  return c;
+}
+
+void put_controller_checkpoint(Bytes& b, const control::ControllerCheckpoint& c) {
+  b.put(c.params);
+  b.put(c.gait);
+  for (const auto& m : c.models) {
+    b.put(m.params);
+    b.put(m.state);
+    put_esn_checkpoint(b, m.network);
+  }
+  for (const auto& x : c.start_reservoir_states) b.put_vector(x);
+  b.put(c.state);
+  b.put(c.learning_requested);
+}
+
+control::ControllerCheckpoint get_controller_checkpoint(Reader& r) {
+  control::ControllerCheckpoint c;
+  c.params = r.get<control::ControllerParams>();
+  c.gait = r.get<cpg::Gait>();  // checked by Controller::from_checkpoint before any use
+  for (auto& m : c.models) {
+    m.params = r.get<control::ForwardModelParams>();
+    m.state = r.get<control::ForwardModelState>();
+    m.network = get_esn_checkpoint(r);
+  }
+  for (auto& x : c.start_reservoir_states) x = r.get_vector();
+  c.state = r.get<control::ControllerState>();
+  c.learning_requested = r.get<bool>();
+  return c;
 }
 
 }  // namespace
@@ -214,166 +233,83 @@ void Reader::need(std::size_t n) const {
 }
 
 void put_esn(Bytes& b, const reservoir::Esn& e) {
-  b.put(e.params());
-  b.put(static_cast<std::int32_t>(e.inputs()));
-  b.put(static_cast<std::int32_t>(e.outputs()));
-  b.put(e.seed());
-  b.put(e.learning());
-  b.put(e.learning_steps());
-  b.put(field<access::EsnFiltered>(e));
-  b.put_matrix(field<access::EsnHistory>(e));
-  b.put_vector(field<access::EsnFilteredVec>(e));
-  b.put_vector(field<access::EsnTargets>(e));
-  const reservoir::Reservoir& res = e.reservoir();
-  b.put(res.params());
-  b.put(field<access::ResNewWeight>(res));
-  b.put_matrix(res.input_weights());
-  b.put_matrix(res.weights());
-  for (const auto* v :
-       {&res.state(), &res.net_input(), &res.activation(), &res.gain(), &res.bias()})
-    b.put_vector(*v);
-  const reservoir::RlsReadout& rls = e.readout();
-  b.put(rls.params());
-  b.put(rls.max_eigenvalue());
-  b.put_matrix(rls.weights());
-  const Covariances& rho = field<access::RlsRho>(rls);
-  b.put(static_cast<std::uint64_t>(rho.size()));
-  for (const auto& m : rho) b.put_matrix(m);
-  b.put_vector(field<access::RlsRhoX>(rls));
-  b.put_vector(field<access::RlsGain>(rls));
-  b.put(field<access::RlsNextCoord>(rls));
-  b.put_items(field<access::RlsBounds>(rls));
+  put_esn_checkpoint(b, e.checkpoint());
 }
 
 reservoir::Esn get_esn(Reader& r) {
-  const auto params = r.get<reservoir::EsnParams>();
-  const auto inputs = r.get<std::int32_t>();
-  const auto outputs = r.get<std::int32_t>();
-  const auto seed = r.get<std::uint64_t>();
-  // A network of the saved shape (its constructor validates the parameters and allocates the
-  // work buffers); every saved member then overwrites the drawn one.
-  reservoir::Esn e(params, inputs, outputs, seed);
-  e.set_learning(r.get<bool>());
-  e.set_learning_steps(r.get<long long>());
-  field<access::EsnFiltered>(e) = r.get<long long>();
-  field<access::EsnHistory>(e) = r.get_matrix();
-  field<access::EsnFilteredVec>(e) = r.get_vector();
-  field<access::EsnTargets>(e) = r.get_vector();
-  reservoir::Reservoir& res = e.reservoir();
-  field<access::ResParams>(res) = r.get<reservoir::ReservoirParams>();
-  field<access::ResNewWeight>(res) = r.get<double>();
-  field<access::ResWin>(res) = r.get_matrix();
-  field<access::ResW>(res) = r.get_matrix();
-  field<access::ResX>(res) = r.get_vector();
-  field<access::ResZ>(res) = r.get_vector();
-  field<access::ResY>(res) = r.get_vector();
-  res.gain() = r.get_vector();
-  res.bias() = r.get_vector();
-  reservoir::RlsReadout& rls = e.readout();
-  field<access::RlsParamsM>(rls) = r.get<reservoir::RlsParams>();
-  field<access::RlsMaxEig>(rls) = r.get<double>();
-  field<access::RlsWout>(rls) = r.get_matrix();
-  Covariances& rho = field<access::RlsRho>(rls);
-  const auto n_rho = r.get<std::uint64_t>();
-  if (n_rho != rho.size()) r.fail(fmt::format("{} covariances, expected {}", n_rho, rho.size()));
-  for (auto& m : rho) m = r.get_matrix();
-  field<access::RlsRhoX>(rls) = r.get_vector();
-  field<access::RlsGain>(rls) = r.get_vector();
-  field<access::RlsNextCoord>(rls) = r.get<Eigen::Index>();
-  field<access::RlsBounds>(rls) = r.get_items<double>();
-  // Shapes must agree with each other (the constructor sized the work buffers).
-  const Eigen::Index n = res.weights().rows();
-  if (res.weights().cols() != n || res.input_weights().rows() != n ||
-      res.input_weights().cols() != inputs || res.state().size() != n ||
-      rls.weights().rows() != outputs || rls.weights().cols() != n) {
-    r.fail("the reservoir's saved shapes do not agree");
-  }
-  return e;
+  const reservoir::EsnCheckpoint c = get_esn_checkpoint(r);
+  return checked(r, [&] { return reservoir::Esn::from_checkpoint(c); });
 }
 
 void put_controller(Bytes& b, const control::Controller& c) {
-  b.put(c.params());
-  b.put(c.gait());
-  b.put(field<access::CtlOutput>(c));
-  for (const auto& m : c.models()) {
-    b.put(m.params());
-    b.put(m.state());
-    put_esn(b, m.network());
-  }
-  for (const auto& x : field<access::CtlStarts>(c)) b.put_vector(x);
-  b.put(c.state());
-  b.put(field<access::CtlLearning>(c));
+  put_controller_checkpoint(b, c.checkpoint());
 }
 
 void get_controller(Reader& r, control::Controller& c) {
-  field<access::CtlParams>(c) = r.get<control::ControllerParams>();
-  const auto gait = r.get<cpg::Gait>();
-  check_index(r, static_cast<long>(gait), kGaitCount, "gait");
-  field<access::CtlGait>(c) = gait;
-  const int output = r.get<int>();
-  check_index(r, output, static_cast<long>(control::kTrainedGaits.size()), "gait output");
-  field<access::CtlOutput>(c) = output;
-  for (auto& m : field<access::CtlModels>(c)) {
-    field<access::FmParams>(m) = r.get<control::ForwardModelParams>();
-    field<access::FmState>(m) = r.get<control::ForwardModelState>();
-    m.network() = get_esn(r);
-  }
-  for (auto& x : field<access::CtlStarts>(c)) x = r.get_vector();
-  field<access::CtlState>(c) = r.get<control::ControllerState>();
-  field<access::CtlLearning>(c) = r.get<bool>();
+  const control::ControllerCheckpoint saved = get_controller_checkpoint(r);
+  c = checked(r, [&] { return control::Controller::from_checkpoint(saved); });
 }
 
 void put_cpg_agent(Bytes& b, const experiment::CpgAgent& a) {
   static_assert(std::is_trivially_copyable_v<cpg::Cpg>);
-  b.put(field<access::CpgAgentParamsM>(a));
-  b.put(field<access::CpgAgentCpg>(a));
-  b.put(field<access::CpgAgentInput>(a));
-  b.put(field<access::CpgAgentReport>(a));
+  const experiment::CpgAgentCheckpoint c = a.checkpoint();
+  b.put(c.params);
+  b.put(c.cpg);
+  b.put(c.input);
+  b.put(c.report);
 }
 
 void get_cpg_agent(Reader& r, experiment::CpgAgent& a) {
-  field<access::CpgAgentParamsM>(a) = r.get<experiment::CpgAgentParams>();
-  field<access::CpgAgentCpg>(a) = r.get<cpg::Cpg>();
-  field<access::CpgAgentInput>(a) = r.get<cpg::CpgInput>();
-  field<access::CpgAgentReport>(a) = r.get<experiment::AgentReport>();
+  experiment::CpgAgentCheckpoint c;
+  c.params = r.get<experiment::CpgAgentParams>();
+  c.cpg = r.get<cpg::Cpg>();
+  c.input = r.get<cpg::CpgInput>();
+  c.report = r.get<experiment::AgentReport>();
+  checked(r, [&] { a.restore(c); });
 }
 
 void put_adaptive_run_state(Bytes& b, const experiment::AdaptiveAgent& a) {
-  b.put(field<access::AaSkip>(a));
-  b.put(field<access::AaSteps>(a));
-  b.put(field<access::AaReport>(a));
-  b.put(field<access::AaStats>(a));
-  b.put(field<access::AaSearching>(a));
-  b.put(field<access::AaElevation>(a));
-  b.put(field<access::AaWasSearching>(a));
-  b.put(field<access::AaWasElevating>(a));
-  b.put(field<access::AaBjMax>(a));
-  b.put(field<access::AaBjMin>(a));
+  const experiment::AdaptiveAgentCheckpoint c = a.checkpoint();
+  b.put(c.stats_skip_steps);
+  b.put(c.steps);
+  b.put(c.report);
+  b.put(c.stats);
+  b.put(c.searching_events);
+  b.put(c.elevation_events);
+  b.put(c.was_searching);
+  b.put(c.was_elevating);
+  b.put(c.bj_max_deg);
+  b.put(c.bj_min_deg);
 }
 
 void get_adaptive_run_state(Reader& r, experiment::AdaptiveAgent& a) {
-  field<access::AaSkip>(a) = r.get<long>();
-  field<access::AaSteps>(a) = r.get<long>();
-  field<access::AaReport>(a) = r.get<experiment::AgentReport>();
-  field<access::AaStats>(a) = r.get<LegStats>();
-  field<access::AaSearching>(a) = r.get<LegCounts>();
-  field<access::AaElevation>(a) = r.get<LegCounts>();
-  field<access::AaWasSearching>(a) = r.get<LegFlags>();
-  field<access::AaWasElevating>(a) = r.get<LegFlags>();
-  field<access::AaBjMax>(a) = r.get<double>();
-  field<access::AaBjMin>(a) = r.get<double>();
+  experiment::AdaptiveAgentCheckpoint c;
+  c.stats_skip_steps = r.get<long>();
+  c.steps = r.get<long>();
+  c.report = r.get<experiment::AgentReport>();
+  c.stats = r.get<decltype(c.stats)>();
+  c.searching_events = r.get<decltype(c.searching_events)>();
+  c.elevation_events = r.get<decltype(c.elevation_events)>();
+  c.was_searching = r.get<decltype(c.was_searching)>();
+  c.was_elevating = r.get<decltype(c.was_elevating)>();
+  c.bj_max_deg = r.get<double>();
+  c.bj_min_deg = r.get<double>();
+  checked(r, [&] { a.restore(c); });
 }
 
 void put_agreement(Bytes& b, const experiment::ContactAgreementMeter& m) {
-  b.put(field<access::CamThreshold>(m));
-  b.put_items(field<access::CamStance>(m));
-  b.put_items(field<access::CamContact>(m));
+  const experiment::ContactAgreementCheckpoint c = m.checkpoint();
+  b.put(c.threshold);
+  b.put_items(c.stance);
+  b.put_items(c.contact);
 }
 
 void get_agreement(Reader& r, experiment::ContactAgreementMeter& m) {
-  field<access::CamThreshold>(m) = r.get<double>();
-  field<access::CamStance>(m) = r.get_items<std::array<bool, kLegCount>>();
-  field<access::CamContact>(m) = r.get_items<std::array<bool, kLegCount>>();
+  experiment::ContactAgreementCheckpoint c;
+  c.threshold = r.get<double>();
+  c.stance = r.get_items<std::array<bool, kLegCount>>();
+  c.contact = r.get_items<std::array<bool, kLegCount>>();
+  checked(r, [&] { m.restore(c); });
 }
 
 std::string esn_to_bytes(const reservoir::Esn& esn) {
@@ -401,16 +337,9 @@ std::string controller_to_bytes(const control::Controller& c) {
 control::Controller controller_from_bytes(const std::string& bytes) {
   Reader r(bytes, "Controller (unpickle)");
   r.check_header(kControllerMagic, kCodecVersion, "Controller");
-  // A controller of the saved parameters and gait (validated by its constructor), then every
-  // saved member overwrites the drawn ones.
-  Reader peek = r;
-  const auto params = peek.get<control::ControllerParams>();
-  const auto gait = peek.get<cpg::Gait>();
-  check_index(peek, static_cast<long>(gait), kGaitCount, "gait");
-  control::Controller c(params, gait, 0);
-  get_controller(r, c);
+  const control::ControllerCheckpoint saved = get_controller_checkpoint(r);
   r.finish();
-  return c;
+  return checked(r, [&] { return control::Controller::from_checkpoint(saved); });
 }
 
 }  // namespace neurohex::python

@@ -6,6 +6,9 @@
 /// fault monitor, novelty gates, statistics), so an unpickled object steps on bit for bit as
 /// the pickled one would have. Work buffers that every step overwrites are rebuilt, not saved.
 ///
+/// Everything goes through the public checkpoint API of those classes (checkpoint(), restore(),
+/// from_checkpoint()), which checks shapes and indices before it changes an object.
+///
 /// The bytes are for the same build: plain structs are stored as their memory image, so a
 /// stream starts with a magic word, a format version and a layout signature (the sizes of
 /// those structs); other bytes are refused with InputError naming what was expected.
@@ -92,9 +95,11 @@ class Reader {
   /// Throws unless every byte was read.
   void finish() const;
   [[noreturn]] void fail(const std::string& problem) const;
+  /// A count of items that take at least `item_size` bytes each; refused when the bytes left
+  /// cannot hold that many.
+  std::size_t get_count(std::size_t item_size);
 
  private:
-  std::size_t get_count(std::size_t item_size);
   void need(std::size_t n) const;
 
   const std::string& in_;
@@ -105,10 +110,10 @@ class Reader {
 void put_esn(Bytes& b, const reservoir::Esn& esn);
 reservoir::Esn get_esn(Reader& r);
 
-/// Every member of the controller (parameters, gait, the six forward models, the start states
-/// of their reservoirs, the run state, the learning request).
+/// The controller's checkpoint (control::Controller::checkpoint(): parameters, gait, the six
+/// forward models, the start states of their reservoirs, the run state, the learning request).
 void put_controller(Bytes& b, const control::Controller& c);
-/// Overwrites `c` with the saved controller.
+/// Replaces `c` by the saved controller (Controller::from_checkpoint: any network shape).
 void get_controller(Reader& r, control::Controller& c);
 
 void put_cpg_agent(Bytes& b, const experiment::CpgAgent& a);

@@ -6,6 +6,7 @@ add_library(neurohex_control
   backbone_climb.cpp
   forward_model.cpp
   controller.cpp
+  controller_checkpoint.cpp
   fault_monitor.cpp
   weights_file.cpp
   ablation.cpp

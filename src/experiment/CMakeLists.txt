@@ -12,6 +12,7 @@ add_library(neurohex_experiment
   episode.cpp
   recorder.cpp
   adaptive_agent.cpp
+  agent_checkpoint.cpp
   training.cpp
   limits.cpp
   parallel.cpp

@@ -1,6 +1,11 @@
 #include "neurohex/experiment/contact_agreement.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <cmath>
+
+#include "neurohex/core/error.hpp"
 
 namespace neurohex::experiment {
 
@@ -37,6 +42,34 @@ ContactAgreement ContactAgreementMeter::result(int max_lag, long skip) const {
   r.best_fraction = *best;
   r.zero_lag_fraction = r.fraction_by_lag.front();
   return r;
+}
+
+}  // namespace neurohex::experiment
+
+namespace neurohex::experiment {
+
+ContactAgreementCheckpoint ContactAgreementMeter::checkpoint() const {
+  return {threshold_, stance_, contact_};
+}
+
+void ContactAgreementMeter::check(const ContactAgreementCheckpoint& c) const {
+  if (!std::isfinite(c.threshold)) {
+    throw InputError(
+        fmt::format("contact agreement checkpoint: threshold = {} is not finite", c.threshold));
+  }
+  if (c.stance.size() != c.contact.size()) {
+    throw InputError(fmt::format("contact agreement checkpoint: {} stance rows but {} contact rows",
+                                 c.stance.size(), c.contact.size()));
+  }
+}
+
+void ContactAgreementMeter::restore(const ContactAgreementCheckpoint& c) {
+  check(c);
+  auto stance = c.stance;  // copies first: a failed allocation changes nothing
+  auto contact = c.contact;
+  threshold_ = c.threshold;
+  stance_.swap(stance);
+  contact_.swap(contact);
 }
 
 }  // namespace neurohex::experiment

@@ -25,7 +25,7 @@ RlsReadout::RlsReadout(const RlsParams& params, int features, int outputs, bool 
         fmt::format("rls: features = {} and outputs = {} must be at least 1", features, outputs));
   }
   const double initial = 1.0 / params_.beta;
-  max_eigenvalue_ = params_.max_covariance_ratio * initial;
+  max_eigenvalue_ = eigenvalue_cap(params_);
   // Sizes the guard's solver once (so the guard never allocates). Not through Eigen's
   // size constructor: it leaves the solver's info field uninitialised.
   eigen_.compute(Eigen::MatrixXd::Identity(features, features), Eigen::ComputeEigenvectors);
@@ -37,6 +37,10 @@ RlsReadout::RlsReadout(const RlsParams& params, int features, int outputs, bool 
   bounds_.assign(rho_.size(), initial);
   rho_x_ = Eigen::VectorXd::Zero(features);
   gain_ = Eigen::VectorXd::Zero(features);
+}
+
+double RlsReadout::eigenvalue_cap(const RlsParams& p) {
+  return p.max_covariance_ratio * (1.0 / p.beta);
 }
 
 void RlsReadout::update_gain(const Eigen::Ref<const Eigen::VectorXd>& x, std::size_t i) {

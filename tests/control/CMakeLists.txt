@@ -1,6 +1,6 @@
 neurohex_add_test(control_tests
   SOURCES test_foot_signal.cpp test_error_integrator.cpp test_backbone.cpp test_controller.cpp test_weights_file.cpp test_fault_monitor.cpp
-          test_controller_reset.cpp
+          test_controller_reset.cpp test_controller_checkpoint.cpp
   LIBS neurohex_control)
 
 # The 10⁶-step soak runs alone so that it does not serialise the fast tests.

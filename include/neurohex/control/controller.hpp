@@ -153,6 +153,25 @@ struct ControllerState {
 /// The state at t = 0 of a controller walking `gait` (validated params).
 ControllerState make_controller_state(const ControllerParams& params, cpg::Gait gait);
 
+/// Everything of a Controller that its next steps depend on (plain data, for checkpoints):
+/// Controller::checkpoint() takes it, Controller::restore() puts it back and
+/// Controller::from_checkpoint() builds a controller from it. The active output index follows
+/// from the gait and is recomputed.
+///
+/// @code
+///   const ControllerCheckpoint saved = controller.checkpoint();
+///   // ... walk on; a fall, a bad trial ...
+///   controller.restore(saved);  // the next steps are bit for bit those after the save
+/// @endcode
+struct ControllerCheckpoint {
+  ControllerParams params;
+  cpg::Gait gait = cpg::Gait::Tripod;
+  std::array<ForwardModelCheckpoint, kLegCount> models;           ///< the six forward models
+  std::array<Eigen::VectorXd, kLegCount> start_reservoir_states;  ///< x that reset() goes back to
+  ControllerState state;            ///< CPG, integrators, backbone, fault monitor, gates, telemetry
+  bool learning_requested = false;  ///< set_learning's switch (the gate opens learning under it)
+};
+
 /// The adaptive controller. A value type: copying it copies the weights and the state, so a
 /// copy walks on exactly as the original would.
 class Controller {
@@ -200,6 +219,23 @@ class Controller {
   std::array<Eigen::MatrixXd, kLegCount> readouts() const;
   /// Replaces the six readouts (same shapes), keeping their covariances and everything else.
   void set_readouts(const std::array<Eigen::MatrixXd, kLegCount>& w_out);
+
+  /// A copy of the complete state: params, gait, the six forward models (weights, covariances,
+  /// reservoir and filter states, learning switches and counters), the reservoirs' start
+  /// states, the run state and the learning request.
+  ControllerCheckpoint checkpoint() const;
+  /// Puts a checkpoint back: after restore(c), the same frames give bit for bit the commands
+  /// and telemetry the controller that took `c` gave. The forward models must have this
+  /// controller's shapes (a controller built with the same params, or from the same weights
+  /// file); from_checkpoint() takes any. Throws InputError (and changes nothing) unless
+  /// check(c).
+  void restore(const ControllerCheckpoint& c);
+  /// Throws InputError naming the mismatch unless `c` fits this controller: valid params, a
+  /// known gait with a trained output where adaptation needs one (as set_gait), every
+  /// LegForwardModel::check, start states of size N, ring-buffer positions inside their buffers.
+  void check(const ControllerCheckpoint& c) const;
+  /// A controller whose forward models have the checkpoint's own shapes, in its state.
+  static Controller from_checkpoint(const ControllerCheckpoint& c);
 
  private:
   void run_forward_models(const SensorFrame& frame, const cpg::CpgOutput& out);

@@ -93,6 +93,14 @@ struct ForwardModelState {
   }
 };
 
+/// Everything of a LegForwardModel that its next steps depend on (plain data, for checkpoints):
+/// LegForwardModel::checkpoint() takes it, LegForwardModel::restore() puts it back.
+struct ForwardModelCheckpoint {
+  ForwardModelParams params;
+  ForwardModelState state;           ///< foot-signal filters, template buffer
+  reservoir::EsnCheckpoint network;  ///< the reservoir (reservoir::Esn::checkpoint())
+};
+
 class LegForwardModel {
  public:
   /// A fresh, untrained model with `outputs` gait outputs, its reservoir drawn from `seed`.
@@ -121,6 +129,17 @@ class LegForwardModel {
   const reservoir::Esn& network() const { return network_; }
   reservoir::Esn& network() { return network_; }
   const ForwardModelParams& params() const { return params_; }
+
+  /// A copy of the complete state: params, filters and template buffer, the network.
+  ForwardModelCheckpoint checkpoint() const;
+  /// Puts a checkpoint back: after restore(c), the same step() calls give bit for bit what the
+  /// model that took `c` gave. Throws InputError (and changes nothing) unless check(c).
+  void restore(const ForwardModelCheckpoint& c);
+  /// Throws InputError naming the mismatch unless `c` fits this model: valid params, a template
+  /// buffer position inside the buffer, and reservoir::Esn::check of the network (same shape).
+  void check(const ForwardModelCheckpoint& c) const;
+  /// A model whose network has the checkpoint's own shape, in the checkpoint's state.
+  static LegForwardModel from_checkpoint(const ForwardModelCheckpoint& c);
 
  private:
   double template_prediction(bool stance);

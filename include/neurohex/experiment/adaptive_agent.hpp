@@ -26,6 +26,21 @@ struct PredictionStats {
   double nrmse() const;
 };
 
+/// The run state of an AdaptiveAgent (plain data, for checkpoints): its statistics, event
+/// counts and step count, not its controller (shared; control::Controller::checkpoint()).
+struct AdaptiveAgentCheckpoint {
+  long stats_skip_steps = 0;  ///< leading steps left out of the NRMSE
+  long steps = 0;             ///< steps since reset
+  AgentReport report;
+  std::array<PredictionStats, kLegCount> stats{};
+  std::array<long, kLegCount> searching_events{};
+  std::array<long, kLegCount> elevation_events{};
+  std::array<bool, kLegCount> was_searching{};  ///< the searching reflex acted last step
+  std::array<bool, kLegCount> was_elevating{};  ///< the elevation reflex acted last step
+  double bj_max_deg = 0.0;  ///< BJ extremes so far (±1e9 before any finite angle)
+  double bj_min_deg = 0.0;
+};
+
 class AdaptiveAgent final : public Agent {
  public:
   /// Drives a constructed controller (shared: Python keeps a handle on it). `stats_skip_steps`
@@ -50,6 +65,15 @@ class AdaptiveAgent final : public Agent {
   /// Takes `other`'s run statistics and step count (not its controller: this agent keeps
   /// driving its own), for restoring a saved episode.
   void copy_run_state(const AdaptiveAgent& other);
+
+  /// A copy of the run state (not the controller).
+  AdaptiveAgentCheckpoint checkpoint() const;
+  /// Puts a run state back (the controller is left alone: restore it on its own): with the
+  /// controller restored too, the same frames give bit for bit the same statistics. Throws
+  /// InputError (and changes nothing) unless check(c).
+  void restore(const AdaptiveAgentCheckpoint& c);
+  /// Throws InputError unless the step counts of `c` are >= 0.
+  void check(const AdaptiveAgentCheckpoint& c) const;
 
  private:
   nlohmann::json faults_json() const;

@@ -22,6 +22,14 @@ struct ContactAgreement {
   std::vector<double> fraction_by_lag;  ///< index = lag
 };
 
+/// Everything a ContactAgreementMeter collected (plain data, for checkpoints):
+/// ContactAgreementMeter::checkpoint() takes it, ContactAgreementMeter::restore() puts it back.
+struct ContactAgreementCheckpoint {
+  double threshold = 0.0;                            ///< foot signal that counts as loaded
+  std::vector<std::array<bool, kLegCount>> stance;   ///< stance flags, one row per step
+  std::vector<std::array<bool, kLegCount>> contact;  ///< loaded feet, one row per step
+};
+
 /// Collects the two signals during a run and compares them.
 class ContactAgreementMeter {
  public:
@@ -31,6 +39,15 @@ class ContactAgreementMeter {
   void add(const std::array<bool, kLegCount>& stance, const std::array<double, kLegCount>& foot);
   /// Agreement over the recorded steps after `skip` warm-up steps, lags 0…max_lag.
   ContactAgreement result(int max_lag, long skip = 0) const;
+
+  /// A copy of the threshold and every recorded step.
+  ContactAgreementCheckpoint checkpoint() const;
+  /// Puts a checkpoint back: after restore(c), the same add() calls give the same result()
+  /// as the meter that took `c`. Throws InputError (and changes nothing) unless check(c).
+  void restore(const ContactAgreementCheckpoint& c);
+  /// Throws InputError unless the threshold is finite and there are as many stance rows as
+  /// contact rows.
+  void check(const ContactAgreementCheckpoint& c) const;
 
  private:
   double threshold_;

@@ -28,6 +28,28 @@
 
 namespace neurohex::reservoir {
 
+/// Everything of an Esn that its next steps depend on (plain data, for checkpoints):
+/// Esn::checkpoint() takes it, Esn::restore() puts it back, Esn::from_checkpoint() builds a
+/// network from it. K inputs, M outputs, N neurons. The input filter's and the readout's work
+/// vectors are not state (every step overwrites them).
+///
+/// @code
+///   const EsnCheckpoint saved = fm.checkpoint();
+///   // ... fm steps and learns on ...
+///   fm.restore(saved);                       // back to the saved network, bit for bit
+///   Esn twin = Esn::from_checkpoint(saved);  // or a new network of any saved shape
+/// @endcode
+struct EsnCheckpoint {
+  EsnParams params;
+  std::uint64_t seed = 0;          ///< the seed the reservoir was drawn from (kept for saving)
+  bool learning = true;            ///< the learning switch (IP and RLS)
+  long long learning_steps = 0;    ///< online steps taken while learning (IP schedule)
+  long long filtered_samples = 0;  ///< samples the input filter has seen
+  Eigen::MatrixXd filter_history;  ///< last three raw samples per input, K×3
+  ReservoirCheckpoint reservoir;   ///< Reservoir::checkpoint()
+  RlsCheckpoint readout;           ///< RlsReadout::checkpoint()
+};
+
 class Esn {
  public:
   /// Draws a new network from `seed`. Throws InputError for invalid params (naming the key),
@@ -66,6 +88,21 @@ class Esn {
   /// Online steps taken while learning (drives the IP warm-up schedule).
   long long learning_steps() const { return learning_steps_; }
   void set_learning_steps(long long n) { learning_steps_ = n; }
+
+  /// A copy of the complete state: params, seed, learning switch and counters, the input
+  /// filter's memory, the reservoir's and the readout's checkpoints.
+  EsnCheckpoint checkpoint() const;
+  /// Puts a checkpoint back: after restore(c), the same step(), predict() and train() calls
+  /// give bit for bit what the network that took `c` gave. Throws InputError (and changes
+  /// nothing) unless check(c).
+  void restore(const EsnCheckpoint& c);
+  /// Throws InputError naming the mismatch unless `c` fits this network: valid params, a
+  /// filter history of K×3, non-negative counters, and Reservoir::check and RlsReadout::check
+  /// of its parts (same N, K, M and covariance count).
+  void check(const EsnCheckpoint& c) const;
+  /// A network of the checkpoint's own shape (N, K, M, shared or per-output ρ) in the
+  /// checkpoint's state. Throws InputError for an inconsistent checkpoint.
+  static Esn from_checkpoint(const EsnCheckpoint& c);
 
   const EsnParams& params() const { return params_; }
   const Reservoir& reservoir() const { return reservoir_; }

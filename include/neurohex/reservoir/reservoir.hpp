@@ -28,6 +28,20 @@
 
 namespace neurohex::reservoir {
 
+/// Everything of a Reservoir that its next steps depend on (plain data, for checkpoints):
+/// Reservoir::checkpoint() takes it, Reservoir::restore() puts it back. N = params.size neurons,
+/// K inputs. The leak weight derived from params is recomputed on restore, not stored.
+struct ReservoirCheckpoint {
+  ReservoirParams params;
+  Eigen::MatrixXd input_weights;  ///< W_in, N×K
+  Eigen::MatrixXd weights;        ///< W, N×N (scaled)
+  Eigen::VectorXd state;          ///< x(t), N
+  Eigen::VectorXd net_input;      ///< z(t) of the last step, N
+  Eigen::VectorXd activation;     ///< y(t) of the last step, N
+  Eigen::VectorXd gain;           ///< a (IP gain), N
+  Eigen::VectorXd bias;           ///< b (IP bias), N
+};
+
 class Reservoir {
  public:
   /// Draws W_in and W from `seed` and scales W. Throws InputError for invalid params or
@@ -59,6 +73,15 @@ class Reservoir {
 
   /// Restores x (model loading); size must be N.
   void set_state(const Eigen::VectorXd& x);
+
+  /// A copy of the complete state (params, weights, x, z, y, IP gain and bias).
+  ReservoirCheckpoint checkpoint() const;
+  /// Puts a checkpoint back: after restore(c), the same inputs give bit for bit the outputs
+  /// the reservoir that took `c` gave. Throws InputError (and changes nothing) unless check(c).
+  void restore(const ReservoirCheckpoint& c);
+  /// Throws InputError naming the mismatch unless `c` fits this reservoir: valid params of the
+  /// same size N, W_in N×K with this reservoir's K inputs, W N×N, every vector of size N.
+  void check(const ReservoirCheckpoint& c) const;
 
  private:
   void init_state();

@@ -41,6 +41,18 @@
 
 namespace neurohex::reservoir {
 
+/// Everything of an RlsReadout that its next steps depend on (plain data, for checkpoints):
+/// RlsReadout::checkpoint() takes it, RlsReadout::restore() puts it back. M outputs, N features.
+/// The eigenvalue bound ρ_max is recomputed from params on restore; the guard's solver and the
+/// work vectors are not state (every step overwrites them).
+struct RlsCheckpoint {
+  RlsParams params;
+  Eigen::MatrixXd weights;                   ///< W_out, M×N
+  std::vector<Eigen::MatrixXd> covariances;  ///< every ρ (1 shared, or M), N×N, symmetric
+  Eigen::Index next_coordinate = 0;          ///< coordinate of the next regularising update
+  std::vector<double> eigenvalue_bounds;     ///< upper bound of each ρ's largest eigenvalue
+};
+
 class RlsReadout {
  public:
   /// W_out = 0, ρ = I/β (one shared ρ, or one per output). Throws InputError for invalid
@@ -80,7 +92,21 @@ class RlsReadout {
   /// Restores a trained readout (model loading). Shapes and the count of ρ must match.
   void set(const Eigen::MatrixXd& w_out, const std::vector<Eigen::MatrixXd>& covariances);
 
+  /// A copy of the complete state (params, W_out, every ρ, the regularisation coordinate, the
+  /// eigenvalue bounds of the anti-wind-up guard).
+  RlsCheckpoint checkpoint() const;
+  /// Puts a checkpoint back: after restore(c), the same training and prediction calls give bit
+  /// for bit what the readout that took `c` gave. Only the lower triangle of each ρ is read.
+  /// Throws InputError (and changes nothing) unless check(c).
+  void restore(const RlsCheckpoint& c);
+  /// Throws InputError naming the mismatch unless `c` fits this readout: valid params, W_out
+  /// M×N, as many ρ as this readout has (covariance_count()), each N×N, as many bounds, and a
+  /// coordinate in 0..N−1.
+  void check(const RlsCheckpoint& c) const;
+
  private:
+  /// ρ_max for params p (max_covariance_ratio/β).
+  static double eigenvalue_cap(const RlsParams& p);
   /// Computes the gain k from x and updates ρ number i.
   void update_gain(const Eigen::Ref<const Eigen::VectorXd>& x, std::size_t i);
   /// Clips the eigenvalues of rho to max_eigenvalue_ (no allocation: preallocated solver);
