@@ -1,6 +1,9 @@
 neurohex_add_test(test_experiment
   SOURCES test_walking.cpp test_runner.cpp test_faults_run.cpp test_training.cpp test_weights_sensor_check.cpp test_course.cpp
   LIBS neurohex_experiment)
+neurohex_add_test(test_agent_checkpoint
+  SOURCES test_agent_checkpoint.cpp
+  LIBS neurohex_experiment nlohmann_json::nlohmann_json)
 neurohex_add_test(test_signals
   SOURCES test_signals.cpp
   LIBS neurohex_experiment)
