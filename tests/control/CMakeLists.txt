@@ -3,10 +3,13 @@ neurohex_add_test(control_tests
           test_controller_reset.cpp test_controller_checkpoint.cpp
   LIBS neurohex_control)
 
-# The 10⁶-step soak runs alone so that it does not serialise the fast tests.
+# The 10⁶-step soak runs alone so that it does not serialise the fast tests. Label soak: the
+# sanitizer run leaves it out (111 s there, 8–13 s in the Release build; the control tests
+# cover the same code under ASan + UBSan).
 neurohex_add_test(control_soak_tests
   SOURCES test_soak.cpp
-  LIBS neurohex_control)
+  LIBS neurohex_control
+  LABELS soak)
 
 neurohex_add_test(novelty_gate_tests
   SOURCES test_novelty_gate.cpp
