@@ -106,13 +106,25 @@ std::vector<pid_t> running_members(pid_t pgid) {
   return out;
 }
 
-/// Waits up to kOrphanTimeout for a child of this test; true when SIGKILL ended it.
-bool ended_by_sigkill(pid_t pid) {
+/// The exit code of a sweep's child that did not start its run (src/sweep/runner.cpp): a child
+/// forked in the moment its sweep was killed finds its parent gone before exec and exits so.
+constexpr int kExitNotStarted = 127;
+/// A run that ends by itself this soon after its sweep's kill was already exiting when the kill
+/// came (the kernel delivers no signal to a process in its exit; a run's work takes ≈ 0.2 s).
+constexpr auto kExitingGrace = std::chrono::milliseconds(50);
+
+/// Waits up to kOrphanTimeout for a child of this test; true when SIGKILL ended it, when it never
+/// started its run because its sweep was already gone, or when it was already exiting at
+/// `killed_at` (none of them worked on after the kill).
+bool ended_by_sigkill(pid_t pid, Clock::time_point killed_at) {
   const auto deadline = Clock::now() + kOrphanTimeout;
   int status = 0;
   while (Clock::now() < deadline) {
     const pid_t r = ::waitpid(pid, &status, WNOHANG);
-    if (r == pid) return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
+    if (r == pid)
+      return (WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) ||
+             (WIFEXITED(status) &&
+              (WEXITSTATUS(status) == kExitNotStarted || Clock::now() - killed_at < kExitingGrace));
     if (r < 0) {
       ADD_FAILURE() << "process " << pid << " is not a child of the test (no subreaper?)";
       return false;
@@ -163,6 +175,7 @@ class CliProcess {
       std::this_thread::sleep_for(kPoll);
     }
     if (const auto code = poll()) return code;
+    killed_at_ = Clock::now();
     ::kill(pid_, SIGKILL);
     ::waitpid(pid_, nullptr, 0);
     leader_done_ = true;
@@ -185,7 +198,7 @@ class CliProcess {
     int died = 0;
     int ran_on = 0;
     for (const pid_t member : running_members(pid_)) {
-      (ended_by_sigkill(member) ? died : ran_on) += 1;
+      (ended_by_sigkill(member, killed_at_) ? died : ran_on) += 1;
     }
     return {died + reap_group(), ran_on};
   }
@@ -214,6 +227,7 @@ class CliProcess {
   pid_t pid_ = -1;
   bool leader_done_ = false;
   Clock::time_point start_;
+  Clock::time_point killed_at_;
   Seconds elapsed_{0};
 };
 
