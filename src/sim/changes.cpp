@@ -156,6 +156,28 @@ void set_constants(mjModel* m) {
   mj_deleteData(scratch);
 }
 
+/// MuJoCo 2.2's sameframe flag of a geom or site that sits at its body's inertial frame
+/// (mjmodel.h: "same as body frame (1) or iframe (2)").
+constexpr mjtByte kSameAsInertialFrame = 2;
+
+/// Before a body's inertial frame moves: its geoms and sites that MuJoCo places at the
+/// inertial frame (a body with one geom, like the rear segment's box) are placed by their own
+/// pose in the body frame instead (geom_pos/geom_quat hold it), so they stay where they are.
+/// Without this a payload turned the rear box with the inertia's principal axes.
+void detach_from_inertial_frame(mjModel* m, int body) {
+  m->body_sameframe[body] = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] == body && m->geom_sameframe[g] == kSameAsInertialFrame) {
+      m->geom_sameframe[g] = 0;
+    }
+  }
+  for (int s = 0; s < m->nsite; ++s) {
+    if (m->site_bodyid[s] == body && m->site_sameframe[s] == kSameAsInertialFrame) {
+      m->site_sameframe[s] = 0;
+    }
+  }
+}
+
 }  // namespace
 
 std::span<const std::pair<ChangeKind, std::string_view>> enum_names(ChangeKind) {
@@ -265,6 +287,9 @@ void ChangeSet::reset(mjModel* m) {
   copy_field(m->geom_solref, p->geom_solref, mjNREF * m->ngeom);
   copy_field(m->geom_solmix, p->geom_solmix, m->ngeom);
   copy_field(m->site_pos, p->site_pos, 3 * m->nsite);
+  copy_field(m->body_sameframe, p->body_sameframe, m->nbody);
+  copy_field(m->geom_sameframe, p->geom_sameframe, m->ngeom);
+  copy_field(m->site_sameframe, p->site_sameframe, m->nsite);
   copy_field(m->opt.gravity, p->opt.gravity, 3);
   set_constants(m);
 }
@@ -342,6 +367,7 @@ void ChangeSet::apply_payload(mjModel* m, const Change& c) {
   add_point(mp, at);
   mjtNum eigval[3], eigvec[9], quat[4];
   mju_eig3(eigval, eigvec, quat, inertia);
+  detach_from_inertial_frame(m, b);
   m->body_mass[b] = total;
   for (int k = 0; k < 3; ++k) {
     com[k] = new_com[static_cast<std::size_t>(k)];
@@ -367,6 +393,7 @@ void ChangeSet::apply_leg_short(mjModel* m, const Change& c) {
     m->geom_pos[3 * g] = shaft / 2;
     m->geom_rbound[g] = shaft / 2 + m->geom_size[3 * g];
   }
+  detach_from_inertial_frame(m, tibia);
   for (int k = 0; k < 3; ++k) m->body_ipos[3 * tibia + k] *= c.value;
 }
 

@@ -116,6 +116,47 @@ TEST(WorldChanges, PayloadAddsMassAndResetRestoresIt) {
   EXPECT_NEAR(w.model()->body_mass[rear], base, 1e-9) << "reset restores the healthy body";
 }
 
+/// Every geom of `body`, as the simulation places it in the body's frame (from geom_xpos,
+/// geom_xmat and the body's xpos, xmat), minus the pose the model gives it (geom_pos,
+/// geom_quat): the largest difference, position in m plus rotation-matrix entries.
+double geom_pose_drift(const World& w, int body) {
+  const mjModel* m = w.model();
+  const mjData* d = w.data();
+  double worst = 0.0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] != body) continue;
+    mjtNum rel[3], local[3], want[9], got[9];
+    mju_sub3(rel, d->geom_xpos + 3 * g, d->xpos + 3 * body);
+    mju_mulMatTVec(local, d->xmat + 9 * body, rel, 3, 3);
+    for (int k = 0; k < 3; ++k)
+      worst = std::max(worst, std::abs(local[k] - m->geom_pos[3 * g + k]));
+    mju_quat2Mat(want, m->geom_quat + 4 * g);
+    mju_mulMatTMat(got, d->xmat + 9 * body, d->geom_xmat + 9 * g, 3, 3, 3);
+    for (int k = 0; k < 9; ++k) worst = std::max(worst, std::abs(got[k] - want[k]));
+  }
+  return worst;
+}
+
+TEST(WorldChanges, PayloadMovesTheCentreOfMassButNotTheBodysShape) {
+  // A body with one geom has that geom at its inertial frame; moving the inertial frame with
+  // the payload once turned the rear box upright (the robot walked 0.3 m in 30 s).
+  for (const char* spec : {"payload:1.5", "payload:1.5:0.1", "leg-short:R2:0.6"}) {
+    World w(quiet({spec}));
+    stand(w, kStandSteps);
+    for (const char* body : {"rear", "front", "R2_tibia"}) {
+      const int b = mj_name2id(w.model(), mjOBJ_BODY, body);
+      EXPECT_LT(geom_pose_drift(w, b), 1e-9) << spec << ": a geom of " << body << " moved";
+    }
+  }
+  World w(quiet({"payload:1.5:0.1"}));
+  stand(w, kStandSteps);
+  const int rear = mj_name2id(w.model(), mjOBJ_BODY, "rear");
+  World healthy(quiet({}));
+  const double shift = w.model()->body_ipos[3 * rear] - healthy.model()->body_ipos[3 * rear];
+  const double base = RobotParams{}.rear_mass_kg;
+  EXPECT_NEAR(shift, 1.5 * 0.1 / (base + 1.5), 1e-9) << "centre of mass moves toward the payload";
+}
+
 TEST(WorldChanges, LiftedLegLeavesTheGroundAndShortLegReachesLess) {
   World lifted(quiet({"leg-lifted:R2"}));
   const SensorFrame f = stand(lifted, 2 * kStandSteps);
