@@ -45,15 +45,19 @@ struct NoveltyGateParams {
   /// flat ground (RMS ≈ 0.15–0.2 at NRMSE 0.2–0.25), below the 0.45 of the reflex threshold].
   double open_rms = 0.3;
   /// ... or with NRMSE above this: mismatched for the leg's own signal, when its swing is small
-  /// [choose: the close_nrmse level, ≈ 1.5–2× a healthy leg's stride NRMSE on flat ground
+  /// [choose: ≈ 1.5–2× a healthy leg's stride NRMSE on flat ground
   /// (0.07–0.14). Soft ground (K 0.05) leaves strides of RMS 0.12–0.19 but NRMSE 0.25–0.35 on
   /// its least-changed legs: without this test they never open (never re-adapted), with 0.25
   /// they open late (30.6 s, seed 1), with 0.2 re-adapted in 28.1 s on seeds 1–5;
   /// docs/adaptation.md].
   double open_nrmse = 0.2;
-  /// A stride with NRMSE below this fits [choose: the healthy flat-ground level, below the 0.25
-  /// of a re-adapted leg].
-  double close_nrmse = 0.2;
+  /// A stride with NRMSE below this fits [choose: the upper end of a healthy leg's stride NRMSE
+  /// on flat ground (0.07–0.14), a dead band below open_nrmse. With 0.2 (= open_nrmse) a payload
+  /// of 1.5 kg closed the middle legs' gates with a bias left in early swing: their elevation
+  /// reflex then fired 8–18 times a minute to the end and one stride's rolling NRMSE of 0.255
+  /// put the re-adaptation at 60.9 s; with 0.15 17.0 s and no event on seeds 1–5, the other
+  /// changes, terrains and courses as before; docs/adaptation.md].
+  double close_nrmse = 0.15;
   /// Smallest std of d in a stride's NRMSE (a lifted leg's constant d) [choose: ¼ of d's range].
   double std_floor = 0.25;
   /// Mismatched regular strides in a row to open [choose: longer than a leg's gap or step
