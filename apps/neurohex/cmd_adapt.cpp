@@ -19,9 +19,6 @@
 namespace neurohex::cli {
 namespace {
 
-/// The default length of an adapt run on flat ground: 120 s.
-constexpr long long kFlatSteps = 120 * 27;
-
 /// The gait when --gait is not given: tetrapod on flat (the yardstick walk), the
 /// behaviour selector on a course, else "" (the scenario's own gait).
 std::string default_gait(sim::TerrainKind scenario) {
@@ -55,7 +52,7 @@ experiment::AdaptRequest build(const AdaptCli& o) {
   if (o.steps) {
     c.steps = *o.steps;
   } else if (c.scenario == sim::TerrainKind::Flat && c.steps == 0) {
-    c.steps = kFlatSteps;
+    c.steps = experiment::kAdaptFlatSteps;
   }
   c.seed = o.seed;
   if (!o.weights.empty()) c.weights = o.weights;

@@ -20,11 +20,16 @@
 #include <nlohmann/json.hpp>
 
 #include "neurohex/experiment/run_config.hpp"
+#include "neurohex/robot.hpp"
 
 namespace neurohex::experiment {
 
 inline constexpr std::array<const char*, 6> kAdaptVariants = {"gated",  "frozen",   "template",
                                                               "always", "pure_cpg", "unchanged"};
+
+/// The default length of an adapt run on flat ground: 120 s at the control rate (the yardstick
+/// walk of docs/adaptation.md: onset at 40 s, 80 s to re-adapt).
+inline constexpr long kAdaptFlatSteps = 120 * static_cast<long>(kControlRateHz);
 
 /// How the metrics are taken.
 struct AdaptMetricParams {

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "neurohex/experiment/adapt.hpp"
 #include "neurohex/experiment/training.hpp"
 #include "neurohex/reservoir/params.hpp"
 
@@ -66,7 +67,7 @@ struct ReproduceSettings {
   /// flat tetrapod walk, as `neurohex adapt` runs it, on seeds 1…adapt_seeds (0 = not run).
   int adapt_seeds = 5;
   std::string adapt_change = "foot-gain:L1:0.5@40";  ///< [ref] the issue's headline change
-  long adapt_steps = 120 * 27;                       ///< [ref] 120 s at 27 Hz
+  long adapt_steps = experiment::kAdaptFlatSteps;    ///< 120 s, as `neurohex adapt` on flat
   /// The reservoir-earns-its-place claim: a weak front-foot sensor from the start of the
   /// course_preset course, --gait auto, gated against frozen and template (0 = not run).
   int earn_seeds = 5;
