@@ -247,13 +247,9 @@ def test_states_across_a_change_onset_continue_bit_for_bit(spec):
     copies = [copy.deepcopy(env), pickle.loads(pickle.dumps(env))]
     expected = _steps(env, 100)
     np.testing.assert_array_equal(_steps(copies[0], 100), expected)
-    unpickled = _steps(copies[1], 100)
-    if spec.startswith("leg-lifted"):  # a known defect, checked so that its fix is noticed
-        assert not np.array_equal(unpickled, expected), "fixed: drop this xfail"
-        pytest.xfail("the world-state bytes (sim/world_state.cpp) lose a last-bit detail with a "
-                     "lifted leg after 8 s (the first step differs by 7e-15); set_state and "
-                     "deepcopy are exact")
-    np.testing.assert_array_equal(unpickled, expected)
+    # pickle goes through the world-state bytes, whose mj_forward once re-normalised the root
+    # quaternion in qpos (1 ulp; then 1e-13 in the joints after a payload's or lifted leg's onset)
+    np.testing.assert_array_equal(_steps(copies[1], 100), expected)
 
 
 def test_state_with_other_changes_is_refused():

@@ -258,9 +258,13 @@ WorldState world_state_from_bytes(const World& world, const std::string& bytes) 
   auto* mm = const_cast<mjModel*>(m);
   std::copy(s.hfield.begin(), s.hfield.end(), mm->hfield_data);
   const std::vector<mjtNum> warm(d->qacc_warmstart, d->qacc_warmstart + m->nv);
+  // mj_forward normalises the free joint's quaternion in qpos: a quaternion that is not of unit
+  // length to the last bit would come back changed (seen: 1 ulp, then 1e-13 in the joints).
+  const std::vector<mjtNum> qpos(d->qpos, d->qpos + m->nq);
   mj_forward(m, d);
   std::copy(hfield_now.begin(), hfield_now.end(), mm->hfield_data);
   std::copy(warm.begin(), warm.end(), d->qacc_warmstart);
+  std::copy(qpos.begin(), qpos.end(), d->qpos);
   std::size_t at = 0;
   for_each_derived(m, d, [&](mjtNum* p, int n) {
     std::copy_n(derived.data() + at, n, p);
