@@ -168,10 +168,11 @@ void Controller::set_learning(bool on) {
   }
 }
 
-void Controller::gate_learning(std::size_t i) {
+void Controller::gate_learning(std::size_t i, int open_before) {
   auto& leg = state_.telemetry.legs[i];
-  const auto g =
-      novelty_gate_step(params_.gate, state_.gates[i], {leg.stance, leg.fm.error, leg.fm.target});
+  const int others_open = open_before - (state_.gates[i].open ? 1 : 0);
+  const auto g = novelty_gate_step(params_.gate, state_.gates[i],
+                                   {leg.stance, leg.fm.error, leg.fm.target, others_open});
   leg.gate_open = g.open;
   auto& model = models_[i];
   if (g.opened && learning_requested_ && params_.gate.covariance_reset > 0.0) {  // 0: keep ρ
@@ -203,13 +204,16 @@ void Controller::isolate_faulty_legs() {
 }
 
 void Controller::run_forward_models(const SensorFrame& frame, const cpg::CpgOutput& out) {
+  // The gates open at the start of this step (recruitment reads the others', in any leg order).
+  const auto open_before = static_cast<int>(std::count_if(state_.gates.begin(), state_.gates.end(),
+                                                          [](const auto& g) { return g.open; }));
   for (std::size_t i = 0; i < kLegCount; ++i) {
     auto& leg = state_.telemetry.legs[i];
     leg.stance = out.stance[i];
     leg.efference = out.efference_copy[i];
     leg.learning = models_[i].learning();
     leg.fm = models_[i].step(leg.efference, leg.stance, frame.foot_contact[i], output_);
-    if (params_.gate.enabled) gate_learning(i);
+    if (params_.gate.enabled) gate_learning(i, open_before);
     error_integrator_step(params_.integrator, state_.drives[i],
                           {leg.stance, leg.fm.filtered_error, out.mi, leg.fm.target});
     leg.drive = state_.drives[i].drive;

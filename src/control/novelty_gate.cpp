@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "neurohex/core/validate.hpp"
+#include "neurohex/robot.hpp"
 
 namespace neurohex::control {
 
@@ -31,13 +32,14 @@ const StrideStats& recent(const NoveltyGateState& s, int back) {
 }
 
 /// Updates the open/closed decision at the end of a stride.
-void decide(const NoveltyGateParams& p, NoveltyGateState& s, const StrideStats& st,
+void decide(const NoveltyGateParams& p, NoveltyGateState& s, const StrideStats& st, int others_open,
             NoveltyGateOutput& out) {
   s.mismatched_run = st.rms > p.open_rms || st.nrmse > p.open_nrmse ? s.mismatched_run + 1 : 0;
   s.fitting_run = st.nrmse < p.close_nrmse ? s.fitting_run + 1 : 0;
   out.regular = strides_regular(p, s, p.open_strides);
   if (!s.open) {
-    if (s.mismatched_run >= p.open_strides && out.regular) {
+    const bool recruited = p.recruit_open_legs > 0 && others_open >= p.recruit_open_legs;
+    if (s.mismatched_run >= p.open_strides && (out.regular || recruited)) {
       s.open = true;
       s.open_strides = 0;
       s.fitting_run = 0;
@@ -66,6 +68,7 @@ void NoveltyGateParams::validate(const std::string& where) const {
   require_in(where, "max_open_strides", max_open_strides, 1.0, 1.0e6);
   require_in(where, "min_stride_steps", min_stride_steps, 1.0, 1000.0);
   require_in(where, "covariance_reset", covariance_reset, 0.0, 1.0e8);
+  require_in(where, "recruit_open_legs", recruit_open_legs, 0.0, kLegCount - 1.0);
 }
 
 bool strides_regular(const NoveltyGateParams& p, const NoveltyGateState& s, int n) {
@@ -101,7 +104,7 @@ NoveltyGateOutput novelty_gate_step(const NoveltyGateParams& p, NoveltyGateState
     if (s.started && s.steps >= p.min_stride_steps) {
       out.stride_end = true;
       out.stride = close_stride(s, p.std_floor);
-      decide(p, s, out.stride, out);
+      decide(p, s, out.stride, in.others_open, out);
     } else if (!s.started) {
       s.started = true;
       s.steps = s.stance_steps = s.swing_steps = 0;

@@ -30,13 +30,15 @@ struct Walk {
 
   /// Half the swing of d (stance/swing levels ±this around their mean); the healthy signal's.
   double swing = 0.85;
+  /// How many of the other legs' gates are open (recruitment).
+  int others_open = 0;
 
   bool stance() const { return step % kStride < kStance; }
   /// One step with the error `e` (plus healthy noise); returns whether the gate is open.
   bool feed(double e) {
     // d: a stance/swing square wave (−1 / +0.7 when healthy), as the foot signal.
     const double d = -0.15 + (stance() ? -swing : swing);
-    const auto out = novelty_gate_step(params, state, {stance(), e + noise(rng), d});
+    const auto out = novelty_gate_step(params, state, {stance(), e + noise(rng), d, others_open});
     if (out.opened) {
       ++openings;
       if (first_open < 0) first_open = step;
@@ -86,6 +88,33 @@ TEST(NoveltyGate, IrregularPersistentMismatchKeepsItClosed) {
     for (int t = 0; t < kStride; ++t) w.feed(w.stance() ? a : b);
   }
   EXPECT_EQ(w.openings, 0);
+}
+
+TEST(NoveltyGate, IrregularMismatchOpensWhenMostOtherLegsAreOpen) {
+  // Recruitment: the same irregular mismatch as above opens the gate once enough of the other
+  // legs' gates are open (a change of the whole body), and only then.
+  std::uniform_real_distribution<double> level(-1.0, 1.0);
+  for (const int others : {0, 3, 4, 5}) {
+    Walk w;
+    w.params.recruit_open_legs = 4;
+    w.others_open = others;
+    for (int s = 0; s < 12; ++s) {
+      const double a = level(w.rng), b = level(w.rng);
+      for (int t = 0; t < kStride; ++t) w.feed(w.stance() ? a : b);
+    }
+    EXPECT_EQ(w.openings > 0, others >= 4) << others << " other gates open";
+    if (others >= 4) {
+      EXPECT_LE(w.first_open / kStride, w.params.open_strides + 1);
+    }
+  }
+  Walk off;  // recruitment off (0): never without the regularity test
+  off.params.recruit_open_legs = 0;
+  off.others_open = 5;
+  for (int s = 0; s < 12; ++s) {
+    const double a = level(off.rng), b = level(off.rng);
+    for (int t = 0; t < kStride; ++t) off.feed(off.stance() ? a : b);
+  }
+  EXPECT_EQ(off.openings, 0);
 }
 
 TEST(NoveltyGate, StepChangeInGainOpensAndClosesWhenThePredictionFits) {

@@ -242,7 +242,7 @@ class Controller {
   void plan_reflexes();
   void plan_backbone(const SensorFrame& frame);
   void isolate_faulty_legs();
-  void gate_learning(std::size_t leg);
+  void gate_learning(std::size_t leg, int open_before);
   double trusted_foot_target(Leg leg) const;
   const GaitBehaviour& behaviour() const { return params_.behaviours.at(gait_); }
 

@@ -80,11 +80,21 @@ struct NoveltyGateParams {
   /// 1–5); 100 re-adapted in 29.4 s but lost the 0.15 m obstacle on 2 of 5 seeds, 0 keeps it on
   /// 5 of 5; docs/adaptation.md].
   double covariance_reset = 0.0;
+  /// Recruitment: while at least this many of the other legs have their gate open, a leg opens
+  /// after open_strides mismatched strides in a row without the regularity test (a change of
+  /// the whole body shows in every leg, but in the least-changed one as an irregular shape);
+  /// 0 = off [choose: 4 of the other 5. Soft ground (K 0.05): the least-changed leg's error is
+  /// a shape with little mean, often not "regular", and its gate opened 30–40 s after the
+  /// others' (re-adaptation 28.1 / 35.8 / 43.7 s with weights of train seeds 1 / 2 / 3); with
+  /// 4 (or 3): 18.0 s with all three; the other changes, the four terrains and both courses
+  /// as without; docs/adaptation.md].
+  int recruit_open_legs = 4;
 
   void validate(const std::string& where) const;
 
   NEUROHEX_FIELDS(enabled, open_rms, open_nrmse, close_nrmse, std_floor, open_strides,
-                  close_strides, regularity, max_open_strides, min_stride_steps, covariance_reset)
+                  close_strides, regularity, max_open_strides, min_stride_steps, covariance_reset,
+                  recruit_open_legs)
 };
 
 /// What one stride left.
@@ -122,6 +132,7 @@ struct NoveltyGateInput {
   bool stance = true;   ///< the CPG's stance flag of the leg
   double error = 0.0;   ///< e = d − ŷ
   double target = 0.0;  ///< d, the foot signal
+  int others_open = 0;  ///< how many of the other legs' gates are open (recruitment)
 };
 
 struct NoveltyGateOutput {
