@@ -20,11 +20,14 @@
 /// - the last `open_strides` strides are **regular** when the spread of their signatures
 ///   (RMS distance from their mean) is below `regularity` × the mean signature's length, and
 ///   the spread of their r_k is below `regularity` × their mean;
-/// - the gate **opens** when the last `open_strides` strides are all mismatched and regular;
+/// - the gate **opens** when the last `open_strides` strides are all mismatched and regular, or
+///   all mismatched while `recruit_open_legs` of the other legs' gates are open (recruitment: a
+///   change of the whole body; the controller passes the count in NoveltyGateInput);
 /// - it **closes** after `close_strides` strides in a row with n_k < close_nrmse (the model fits
 ///   again), or after `max_open_strides` strides open (the mismatch is not learnable: it stops
 ///   learning rather than chasing it).
-/// It never reads the time, the terrain or what changed.
+/// It never reads the time, the terrain or what changed; recruitment reads only the other
+/// gates.
 ///
 /// Allocation-free, plain State, one `novelty_gate_step` per control step (like cpg/).
 #include <array>
