@@ -27,7 +27,6 @@ namespace {
 constexpr int kExitOk = 0;
 constexpr int kExitFailedRun = 1;
 constexpr int kExitBadInput = 2;
-constexpr int kExitSpawnFailed = 127;  ///< the child's exit code when exec failed (as a shell's)
 constexpr const char* kPointConfig = "sweep_point_config.yaml";
 constexpr const char* kLogFile = "log.txt";
 

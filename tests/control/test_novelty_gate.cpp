@@ -102,8 +102,9 @@ TEST(NoveltyGate, IrregularMismatchOpensWhenMostOtherLegsAreOpen) {
       const double a = level(w.rng), b = level(w.rng);
       for (int t = 0; t < kStride; ++t) w.feed(w.stance() ? a : b);
     }
-    EXPECT_EQ(w.openings > 0, others >= 4) << others << " other gates open";
-    if (others >= 4) {
+    const bool recruited = others >= w.params.recruit_open_legs;
+    EXPECT_EQ(w.openings > 0, recruited) << others << " other gates open";
+    if (recruited) {
       EXPECT_LE(w.first_open / kStride, w.params.open_strides + 1);
     }
   }

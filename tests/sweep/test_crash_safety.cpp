@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "../support/cli_test.hpp"
+#include "neurohex/sweep/runner.hpp"
 
 extern char** environ;
 
@@ -106,9 +107,9 @@ std::vector<pid_t> running_members(pid_t pgid) {
   return out;
 }
 
-/// The exit code of a sweep's child that did not start its run (src/sweep/runner.cpp): a child
-/// forked in the moment its sweep was killed finds its parent gone before exec and exits so.
-constexpr int kExitNotStarted = 127;
+/// A child forked in the moment its sweep was killed finds its parent gone before exec and exits
+/// with this code, without starting its run.
+constexpr int kExitNotStarted = sweep::kExitSpawnFailed;
 /// A run that ends by itself this soon after its sweep's kill was already exiting when the kill
 /// came (the kernel delivers no signal to a process in its exit; a run's work takes ≈ 0.2 s).
 constexpr auto kExitingGrace = std::chrono::milliseconds(50);

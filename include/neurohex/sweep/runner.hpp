@@ -23,6 +23,10 @@
 
 namespace neurohex::sweep {
 
+/// The exit code of a run's child that never started the run (as a shell's when exec fails):
+/// exec failed, or its sweep was already gone between fork and exec.
+inline constexpr int kExitSpawnFailed = 127;
+
 struct RunnerOptions {
   std::filesystem::path executable;  ///< the `neurohex` binary
   std::filesystem::path out_dir;
