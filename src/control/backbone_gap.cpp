@@ -19,6 +19,7 @@ void GapBackboneParams::validate(std::string_view where) const {
   require_in(where, "tc_shift_gain", tc_shift_gain, 0.0, 100.0);
   require_in(where, "tc_shift_max", tc_shift_max, 0.0, 2.0);
   for (const double d : fti_shift_divisor_deg) require_positive(where, "fti_shift_divisor_deg", d);
+  for (const double d : stroke_shift_deg) require_in(where, "stroke_shift_deg", d, -60.0, 60.0);
 }
 
 namespace {
@@ -41,6 +42,7 @@ GapBackboneOutput gap_backbone_step(const GapBackboneParams& params, GapBackbone
                               capped_drive(params, legs[leg_index(Leg::L1)]));
   if (state.counter == 0 && front > params.trigger) state.counter = 1;
   out.phase = phase_of(params, state.counter);
+  const bool running = out.phase != GapPhase::Idle;
   switch (out.phase) {
     case GapPhase::LeanUp:
       out.bj_command = std::min(1.0, params.normal_command + front / params.up_divisor);
@@ -60,6 +62,8 @@ GapBackboneOutput gap_backbone_step(const GapBackboneParams& params, GapBackbone
         std::min(params.tc_shift_max, a / params.tc_shift_divisor * params.tc_shift_gain);
     out.fti_max_shift_deg[i] =
         a / params.fti_shift_divisor_deg[static_cast<std::size_t>(leg_position(leg))];
+    out.tc_stroke_shift_deg[i] =
+        running ? params.stroke_shift_deg[static_cast<std::size_t>(leg_position(leg))] : 0.0;
   }
   return out;
 }

@@ -265,6 +265,7 @@ void Controller::plan_backbone(const SensorFrame& frame) {
         const double tc = gap.tc_max_shift[i] * deg_per_unit(r.tc_deg, jp.tc_network);
         state_.input.offsets[i].max_shift_deg[0] += tc;
         state_.input.offsets[i].max_shift_deg[2] += gap.fti_max_shift_deg[i];
+        state_.input.offsets[i].shift(LegJoint::TC, gap.tc_stroke_shift_deg[i]);
         state_.telemetry.legs[i].tc_max_shift_deg = tc;
         state_.telemetry.legs[i].fti_max_shift_deg = gap.fti_max_shift_deg[i];
       }

@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "neurohex/control/backbone_climb.hpp"
 #include "neurohex/control/backbone_gap.hpp"
+#include "neurohex/core/error.hpp"
 
 namespace neurohex::control {
 namespace {
@@ -40,6 +43,48 @@ TEST(GapBackbone, LeansUpThenDownThenNormal) {
   for (int i = p.down_end_step + 1; i < p.sequence_steps + 1; ++i)
     out = gap_backbone_step(p, s, calm);
   EXPECT_EQ(gap_backbone_step(p, s, calm).phase, GapPhase::Idle);
+}
+
+TEST(GapBackbone, MiddleLegsStandBackOnlyWhileTheSequenceRuns) {
+  GapBackboneParams p;
+  p.stroke_shift_deg = {5.0, -30.0, -7.0};
+  GapBackboneState s;
+  const auto idle = gap_backbone_step(p, s, legs_with_front_drive(0.0));
+  for (const double d : idle.tc_stroke_shift_deg) EXPECT_DOUBLE_EQ(d, 0.0);
+  const auto running = gap_backbone_step(p, s, legs_with_front_drive(400.0));
+  EXPECT_DOUBLE_EQ(running.tc_stroke_shift_deg[leg_index(Leg::R1)], 5.0);
+  EXPECT_DOUBLE_EQ(running.tc_stroke_shift_deg[leg_index(Leg::L2)], -30.0);
+  EXPECT_DOUBLE_EQ(running.tc_stroke_shift_deg[leg_index(Leg::R3)], -7.0);
+  int running_steps = 1;
+  GapBackboneOutput out = running;
+  while (out.phase != GapPhase::Idle && running_steps <= p.sequence_steps) {
+    EXPECT_DOUBLE_EQ(out.tc_stroke_shift_deg[leg_index(Leg::R2)], -30.0);
+    out = gap_backbone_step(p, s, legs_with_front_drive(0.0));
+    if (out.phase != GapPhase::Idle) ++running_steps;
+  }
+  EXPECT_EQ(running_steps, p.sequence_steps);
+  for (const double d : out.tc_stroke_shift_deg) EXPECT_DOUBLE_EQ(d, 0.0);
+}
+
+TEST(GapBackbone, OneFrontLegOverTheGapIsEnoughToStart) {
+  // At a wide gap one front foot can still touch the near edge (A_prev 0) while the other
+  // misses the ground (A_prev ≈ 40): the default trigger starts the sequence on their mean.
+  GapBackboneParams p;
+  GapBackboneState s;
+  auto legs = legs_with_front_drive(0.0);
+  legs[leg_index(Leg::L1)].drive_prev = 40.0;
+  EXPECT_EQ(gap_backbone_step(p, s, legs).phase, GapPhase::LeanUp);
+}
+
+TEST(GapBackbone, RefusesAStrokeShiftBeyondTheJointRange) {
+  GapBackboneParams p;
+  p.stroke_shift_deg[1] = -90.0;
+  try {
+    p.validate("agent.gap");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("stroke_shift_deg"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ClimbBackbone, ObstacleAheadTiltsUp) {
