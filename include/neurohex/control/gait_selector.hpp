@@ -56,8 +56,9 @@ struct GaitSelectorParams {
   double range_exit = 0.15;
   double pitch_enter_deg = 8.0;  ///< nose-up body pitch that means climbing
   double pitch_level_deg = 4.0;  ///< |pitch| below this is level
-  double gap_enter =
-      25.0;  ///< both front legs' A_prev (the gap backbone's trigger until it went to 15)
+  /// Both front legs' A_prev that means a leg lost the ground (the gap backbone's trigger when
+  /// the selector was tuned; that trigger is 15 now, on the two front legs' mean).
+  double gap_enter = 25.0;
   /// Nose-down pitch that, with both front legs losing ground, means a gap [measured: the body
   /// pitched 10–20° nose-down as the front legs reached the 0.15 m gap; on uneven ground
   /// (±3 and ±4 cm, tetrapod, seeds 1–3) never more than 5.3°].
