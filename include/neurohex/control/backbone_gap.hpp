@@ -45,7 +45,7 @@ struct GapBackboneParams {
   std::array<double, 3> fti_shift_divisor_deg = {15.0, 18.0, 52.0};  ///< front, middle, hind [ref]
   /// Shift of the whole TC stroke (degrees, negative = backward) of the front, middle and hind
   /// legs while the sequence runs [tuned; not in the [ref]]. The middle legs stand back so that
-  /// their feet stay behind the centre of mass (1.8 cm behind their mounts) while the hind legs
+  /// their feet stay behind the centre of mass (≈ 2 cm behind their mounts) while the hind legs
   /// hang over the gap: without it the robot tips backwards into a 0.18 m gap about the middle
   /// feet (seeds 1–10 crossed 1/10; with −20° / −30° / −40°: 6–7 / 7 / 7 of 10 at trigger 25,
   /// 7 / 8 / 6 at trigger 15; front +10°/+20° or hind −10° gain nothing; docs/control.md).
