@@ -13,15 +13,18 @@ AFTER = 500  # steps compared after the save
 
 
 def run(env, steps, actions=None):
-    """(observations, rewards, last actions, info) of `steps` steps."""
-    obs, rewards, acts, info = [], [], [], None
+    """(observations, rewards, last actions, info, how it ended) of up to `steps` steps: the
+    episode may end first (the robot is across), and a restored copy must end at the same step."""
+    obs, rewards, acts, info, ended = [], [], [], None, None
     for t in range(steps):
         o, r, terminated, truncated, info = env.step(None if actions is None else actions[t])
         obs.append(o)
         rewards.append(r)
         acts.append(env.last_action)
-        assert not (terminated or truncated), f"the episode ended at step {t}"
-    return np.array(obs), np.array(rewards), np.array(acts), info
+        if terminated or truncated:
+            ended = (t, terminated, truncated)
+            break
+    return np.array(obs), np.array(rewards), np.array(acts), info, ended
 
 
 def assert_same(a, b):
@@ -29,6 +32,7 @@ def assert_same(a, b):
     np.testing.assert_array_equal(a[1], b[1])  # rewards
     np.testing.assert_array_equal(a[2], b[2])  # joint targets
     assert a[3] == b[3]  # info
+    assert a[4] == b[4]  # the step and the way the episode ended, if it did
 
 
 def walk_onto_the_gap(env):
@@ -52,6 +56,7 @@ def test_restore_and_deepcopy_mid_gap_crossing_continue_bit_for_bit():
     assert twin.controller is not env.controller
     reference = run(env, AFTER)
     assert reference[3]["distance_m"] > 0.05  # it walked on
+    assert len(reference[0]) > 200  # most of the crossing is compared, even if it ends
     env.set_state(state)
     assert_same(run(env, AFTER), reference)
     assert_same(run(twin, AFTER), reference)
@@ -74,8 +79,9 @@ def test_pickle_env_with_its_controller_mid_gap_crossing_continues_bit_for_bit(c
     copies = [pickle.loads(blob), copy.deepcopy(env)]
     reference = run(env, AFTER)
     assert reference[3]["distance_m"] > 0.05
+    assert len(reference[0]) > 200
     for other in copies:
-        assert other.seed == 1 and other.info["steps"] == env.info["steps"] - AFTER
+        assert other.seed == 1 and other.info["steps"] == env.info["steps"] - len(reference[0])
         if controller == "object":
             assert other.controller is not env.controller
         assert_same(run(other, AFTER), reference)
