@@ -19,6 +19,7 @@ void GapBackboneParams::validate(std::string_view where) const {
   require_in(where, "tc_shift_gain", tc_shift_gain, 0.0, 100.0);
   require_in(where, "tc_shift_max", tc_shift_max, 0.0, 2.0);
   for (const double d : fti_shift_divisor_deg) require_positive(where, "fti_shift_divisor_deg", d);
+  // A shift may not exceed the narrowest TC joint range (JointLimits::tc_middle_deg, ±60°).
   for (const double d : stroke_shift_deg) require_in(where, "stroke_shift_deg", d, -60.0, 60.0);
 }
 

@@ -1,4 +1,4 @@
-# Which gait copes best with rougher ground? Four gaits x four reliefs, seeds 1-5, full system.
+# Which gait copes best with rougher ground? Four gaits x six reliefs, seeds 1-5, full system.
 # docs/results.md, "Tetrapod against caterpillar on uneven ground".
 scenario: uneven
 args: [--weights, ../../../out/weights.json]
