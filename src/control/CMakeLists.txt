@@ -4,6 +4,7 @@ add_library(neurohex_control
   reflexes.cpp
   backbone_gap.cpp
   backbone_climb.cpp
+  climb_extension.cpp
   forward_model.cpp
   controller.cpp
   controller_checkpoint.cpp

@@ -68,6 +68,7 @@ void ControllerParams::validate(std::string_view where) const {
   reflexes.validate(w + ".reflexes");
   gap.validate(w + ".gap");
   climb.validate(w + ".climb");
+  climb_extension.validate(w + ".climb_extension");
   faults.validate(w + ".faults");
   gate.validate(w + ".gate");
 }
@@ -292,6 +293,19 @@ void Controller::plan_backbone(const SensorFrame& frame) {
   state_.telemetry.bj_command = state_.input.bj_command.value_or(jp.bj_normal);
 }
 
+void Controller::plan_climb_extension(const SensorFrame& frame) {
+  const bool active = params_.ablation.adaptation && params_.ablation.reflexes &&
+                      behaviour().backbone == BackboneMode::Climb;
+  const double s =
+      active ? climb_extension_level(params_.climb_extension, rad_to_deg(frame.pitch_rad)) : 0.0;
+  state_.telemetry.climb_extension = s;
+  for (const Leg leg : kAllLegs) {
+    auto& offsets = state_.input.offsets[static_cast<std::size_t>(leg_index(leg))];
+    state_.telemetry.adaptive_event |=
+        apply_climb_extension(params_.climb_extension, s, leg, offsets);
+  }
+}
+
 MotorCommand Controller::step(const SensorFrame& raw) {
   const SensorFrame& frame =
       state_.monitor.observe(raw, state_.last_command, state_.has_last_command);
@@ -303,6 +317,7 @@ MotorCommand Controller::step(const SensorFrame& raw) {
   state_.telemetry.adaptive_event = false;
   plan_reflexes();
   plan_backbone(frame);
+  plan_climb_extension(frame);
   for (const double q : out.command.target_rad) {
     if (!std::isfinite(q)) throw NumericalError("controller: non-finite joint target");
   }

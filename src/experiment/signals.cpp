@@ -67,9 +67,13 @@ constexpr Signal kGate{
     F::Integer};
 constexpr Signal kBjCommand{"bj.command_deg", "deg", "backbone joint command of the step",
                             F::General4};
+constexpr Signal kClimbExtension{
+    "climb.extension", "",
+    "level s of the climbing leg extension: > 0 nose up, < 0 nose down, −1…1", F::General4};
 constexpr std::array kControllerSignals{
-    kInput,  kPred,   kFoot,    kErrorRaw, kErrorFiltered, kDrive, kDrivePrev, kElevation,
-    kOffCtr, kOffFti, kElevate, kOffTcMax, kOffFtiMax,     kFault, kGate,      kBjCommand};
+    kInput,     kPred,      kFoot,   kErrorRaw,  kErrorFiltered, kDrive,
+    kDrivePrev, kElevation, kOffCtr, kOffFti,    kElevate,       kOffTcMax,
+    kOffFtiMax, kFault,     kGate,   kBjCommand, kClimbExtension};
 
 }  // namespace
 
@@ -127,6 +131,7 @@ void visit_controller_signals(const control::ControllerTelemetry& t, double bj_r
     v(kGate, n, l.gate_open ? 1.0 : 0.0);
   }
   v(kBjCommand, {}, t.bj_command * bj_range_deg);
+  v(kClimbExtension, {}, t.climb_extension);
 }
 
 std::span<const Signal> step_signal_list() {

@@ -1,5 +1,5 @@
 neurohex_add_test(control_tests
-  SOURCES test_foot_signal.cpp test_error_integrator.cpp test_backbone.cpp test_controller.cpp test_weights_file.cpp test_fault_monitor.cpp
+  SOURCES test_foot_signal.cpp test_error_integrator.cpp test_backbone.cpp test_climb_extension.cpp test_controller.cpp test_weights_file.cpp test_fault_monitor.cpp
           test_controller_reset.cpp test_controller_checkpoint.cpp
   LIBS neurohex_control)
 

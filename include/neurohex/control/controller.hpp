@@ -22,6 +22,7 @@
 
 #include "neurohex/control/backbone_climb.hpp"
 #include "neurohex/control/backbone_gap.hpp"
+#include "neurohex/control/climb_extension.hpp"
 #include "neurohex/control/error_integrator.hpp"
 #include "neurohex/control/fault_monitor.hpp"
 #include "neurohex/control/forward_model.hpp"
@@ -84,6 +85,8 @@ struct ControllerParams {
   ReflexParams reflexes;
   GapBackboneParams gap;
   ClimbBackboneParams climb;
+  ClimbExtensionParams
+      climb_extension;  ///< hind legs stand back while climbing (climb_extension.hpp)
   GaitBehaviours behaviours;
   Ablation ablation;
   FaultMonitorParams faults;  ///< sensor and servo fault detection (fault_monitor.hpp)
@@ -92,8 +95,8 @@ struct ControllerParams {
   /// Throws InputError naming `where` and the key.
   void validate(std::string_view where) const;
 
-  NEUROHEX_FIELDS(cpg, forward_model, integrator, reflexes, gap, climb, behaviours, ablation,
-                  faults, gate)
+  NEUROHEX_FIELDS(cpg, forward_model, integrator, reflexes, gap, climb, climb_extension, behaviours,
+                  ablation, faults, gate)
 };
 
 /// Gaits with a trained forward-model output, in output order. The paper trains three
@@ -128,8 +131,9 @@ struct ControllerTelemetry {
   std::array<LegTelemetry, kLegCount> legs{};
   double bj_command = 0.0;  ///< BJ command of this step, network units (× 45°)
   GapPhase gap_phase = GapPhase::Idle;
-  double obstacle = 0.0;        ///< climbing N0
-  bool adaptive_event = false;  ///< a reflex or the backbone acts from the next step
+  double obstacle = 0.0;         ///< climbing N0
+  double climb_extension = 0.0;  ///< s of the climbing leg extension, −1…1
+  bool adaptive_event = false;   ///< a reflex or the backbone acts from the next step
   std::array<std::uint8_t, kRangeSensorCount> range_faults{};  ///< fault_monitor.hpp bits
 };
 
@@ -241,6 +245,7 @@ class Controller {
   void run_forward_models(const SensorFrame& frame, const cpg::CpgOutput& out);
   void plan_reflexes();
   void plan_backbone(const SensorFrame& frame);
+  void plan_climb_extension(const SensorFrame& frame);
   void isolate_faulty_legs();
   void gate_learning(std::size_t leg, int open_before);
   double trusted_foot_target(Leg leg) const;
