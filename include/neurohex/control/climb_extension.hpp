@@ -1,7 +1,7 @@
 #pragma once
 /// @file climb_extension.hpp
 /// Hind-leg extension while climbing (not in the paper; docs/model.md §5.2, docs/results.md
-/// "How the obstacle limit reached 0.18 m").
+/// "The climbing leg extension").
 ///
 /// Climbing a box as high as a leg is long, the body pitches 30–50° nose-up with the front legs
 /// on top and the hind feet tucked under the rear; a slip of a few centimetres then tips it over
@@ -12,7 +12,7 @@
 ///     CTr stance end += s·ctr_deg,  FTi range += s·fti_deg,  TC range += s·tc_deg
 ///
 /// per leg position (front, middle, hind), with the `nose_up` shifts while the body pitches
-/// nose-up and the `nose_down` ones while it pitches nose-down (stepping off the far side). CTr < 0
+/// nose-up and the `nose_down` ones (none by default) while it pitches nose-down. CTr < 0
 /// depresses the leg in stance (its swing is unchanged), FTi > 0 extends the tibia, TC < 0 moves
 /// the stroke back. It is a reflex of the climbing behaviour: it acts in the gaits whose backbone
 /// mode is `climb` (wave) and is off in the no_reflexes and pure-CPG ablations.
@@ -39,15 +39,17 @@ struct ExtensionShifts {
 struct ClimbExtensionParams {
   bool enabled = true;
   /// |pitch| (deg) where the extension starts and where it is full [choose: the wave gait
-  /// pitches up to ±10° on flat ground and 15–25° on 6 cm stairs; climbing a 0.175 m box
-  /// 30–50°].
+  /// pitches within ±3° on flat ground and up to 20–22° on the default 6 cm stairs (seeds 1, 2),
+  /// 30–50° climbing a 0.175 m box].
   std::array<double, 2> pitch_deg = {20.0, 40.0};
-  /// Nose up: the hind legs stand taller and further back [measured: obstacle seeds 1–40,
-  /// docs/results.md "How the obstacle limit reached 0.18 m"].
+  /// Nose up: the hind legs stand taller and further back [measured: obstacle seeds 1–20,
+  /// docs/results.md "The climbing leg extension"].
   ExtensionShifts nose_up{{0.0, 0.0, -20.0}, {0.0, 0.0, 20.0}, {0.0, 0.0, -15.0}};
-  /// Nose down (stepping off the far side): the front legs stand taller and further forward
-  /// [measured as nose_up].
-  ExtensionShifts nose_down{{-20.0, 0.0, 0.0}, {20.0, 0.0, 0.0}, {15.0, 0.0, 0.0}};
+  /// Nose down (stepping off the far side): none by default. The front legs standing taller and
+  /// further forward (CTr −20°, FTi +20°, TC +15°) climbed the obstacle about as often (seeds
+  /// 1–20) but cost the mixed course: wave 6/10 and --gait auto 9/10 against 8/10 and 10/10
+  /// without them (docs/results.md, "The climbing leg extension").
+  ExtensionShifts nose_down{};
 
   /// Throws InputError naming `where` and the key.
   void validate(std::string_view where) const;
