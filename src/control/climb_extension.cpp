@@ -10,7 +10,7 @@ namespace neurohex::control {
 
 namespace {
 constexpr double kMaxPitchDeg = 90.0;  // the body cannot pitch further and stay upright
-constexpr double kMaxShiftDeg = 60.0;  // as agent.gap.stroke_shift_deg: well inside every range
+constexpr double kMaxShiftDeg = 60.0;  // the bound of agent.gap.stroke_shift_deg; joint limits clip
 }  // namespace
 
 void ExtensionShifts::validate(std::string_view where) const {
